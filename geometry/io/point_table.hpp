@@ -1,0 +1,33 @@
+// What point-file readers produce and writers consume: positions plus named
+// per-point columns, in plain vectors (no graph types).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+// One per-point attribute: `width` doubles per point, point-major
+// (values[i * width + c]). `integer` marks counts, labels and indices, which
+// writers store as integers.
+struct ColumnData {
+  std::string name;
+  int width = 1;
+  bool integer = false;
+  std::vector<double> values;
+};
+
+struct PointTable {
+  std::vector<Vec3> positions;
+  std::vector<ColumnData> columns;
+  std::vector<std::string> warnings;  // things skipped or repaired while reading
+
+  const ColumnData* find(const std::string& name) const {
+    for (const auto& column : columns)
+      if (column.name == name) return &column;
+    return nullptr;
+  }
+};
+
+}  // namespace pcflow
