@@ -38,8 +38,10 @@ foreach(folder ${PCFLOW_FOLDERS})
 endforeach()
 
 set(PCFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-    -Wcast-align -Wunused -Woverloaded-virtual -Wconversion -Wsign-conversion -Wnull-dereference
-    -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+    -Wcast-align -Wunused -Woverloaded-virtual -Wconversion -Wsign-conversion
+    -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+    # g++ 12 reports std::string concatenation as overlapping memcpy (GCC bug 105651)
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 file(GLOB_RECURSE PCFLOW_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/geometry/*.cpp ${CMAKE_SOURCE_DIR}/graph/*.cpp
@@ -52,8 +54,8 @@ target_include_directories(pcflow PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(pcflow SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(pcflow
-  PUBLIC Eigen3::Eigen OpenMeshCore
-  PRIVATE TBB::tbb yaml-cpp nlohmann_json::nlohmann_json liblzf::liblzf PkgConfig::XXHASH)
+  PUBLIC Eigen3::Eigen OpenMeshCore nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb yaml-cpp liblzf::liblzf PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 target_compile_options(pcflow PRIVATE ${PCFLOW_WARNINGS})
 target_compile_definitions(pcflow PRIVATE
   PCFLOW_VERSION="${PROJECT_VERSION}"

@@ -1,8 +1,11 @@
 #include "pcflow/runtime/build_info.hpp"
 
+#include <dlfcn.h>
 #include <xxhash.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 namespace pcflow {
 namespace {
@@ -34,14 +37,29 @@ const BuildInfo& buildInfo() {
   return info;
 }
 
-std::string buildFingerprint() {
-  const BuildInfo& info = buildInfo();
-  const std::string text =
-      info.version + '\n' + info.compiler + '\n' + info.architecture + '\n' + info.buildType;
+// The bytes of the binary holding this function (libpcflow): any rebuild
+// changes them, so a cache never serves results of other code, even when a
+// developer forgets to bump a node's version.
+static std::string libraryDigest() {
+  Dl_info info{};
+  if (!dladdr(reinterpret_cast<void*>(&libraryDigest), &info) || !info.dli_fname) return "unknown";
+  std::ifstream in(info.dli_fname, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(XXH3_64bits(text.data(), text.size())));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(XXH3_64bits(bytes.data(), bytes.size())));
   return hex;
+}
+
+std::string buildFingerprint() {
+  static const std::string fingerprint = [] {
+    const BuildInfo& info = buildInfo();
+    const std::string text = info.version + '\n' + info.compiler + '\n' + info.architecture + '\n' + info.buildType +
+                             '\n' + libraryDigest();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(XXH3_64bits(text.data(), text.size())));
+    return std::string(hex);
+  }();
+  return fingerprint;
 }
 
 }  // namespace pcflow

@@ -14,7 +14,8 @@ struct BuildInfo {
 
 const BuildInfo& buildInfo();
 
-// 16 hex digits naming this build; see buildInfo().
+// 16 hex digits naming this build: buildInfo() and the content of the
+// library binary itself.
 std::string buildFingerprint();
 
 }  // namespace pcflow

@@ -1,0 +1,67 @@
+// pcflow cache ls | stats | gc | clear: manage the on-disk store.
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "pcflow/graph/table.hpp"
+#include "pcflow/runtime/disk_cache.hpp"
+#include "pcflow/runtime/progress_printers.hpp"
+
+namespace pcflow::cli {
+
+static std::string age(std::filesystem::file_time_type when) {
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(std::filesystem::file_time_type::clock::now() - when).count();
+  if (seconds < 120) return std::to_string(seconds) + " s ago";
+  if (seconds < 7200) return std::to_string(seconds / 60) + " min ago";
+  if (seconds < 172800) return std::to_string(seconds / 3600) + " h ago";
+  return std::to_string(seconds / 86400) + " days ago";
+}
+
+Command addCacheCommand(CLI::App& app) {
+  struct Args {
+    std::string cacheDir;
+    std::string maxSize;
+    std::string maxAge;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = app.add_subcommand("cache", "Inspect and manage the on-disk cache");
+  command->require_subcommand(1);
+  command->add_option("--cache-dir", args->cacheDir, "cache folder (default: $XDG_CACHE_HOME/pcflow)");
+  CLI::App* ls = command->add_subcommand("ls", "List the entries, most recently used first");
+  CLI::App* stats = command->add_subcommand("stats", "Entry count and size");
+  CLI::App* gc = command->add_subcommand("gc", "Remove stale, old or least recently used entries");
+  gc->add_option("--max-size", args->maxSize, "keep at most this much, e.g. 5G");
+  gc->add_option("--max-age", args->maxAge, "remove entries unused for longer, e.g. 30d");
+  CLI::App* clear = command->add_subcommand("clear", "Remove every entry");
+  return [=] {
+    const DiskCache cache(args->cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args->cacheDir));
+    if (ls->parsed()) {
+      Table table({"key", "node", "type", "bytes", "last used"});
+      for (const auto& entry : cache.entries())
+        table.addRow({entry.key.substr(0, 12), entry.nodeId, entry.nodeType, formatBytes(entry.bytes), age(entry.lastUsed)});
+      std::cout << cache.namespaceDir().string() << ":\n\n" << formatTable(table, TableFormat::markdown);
+    } else if (stats->parsed()) {
+      const auto s = cache.stats();
+      std::cout << "cache: " << cache.namespaceDir().string() << "\nentries: " << s.entries << "\nsize: " << formatBytes(s.bytes)
+                << "\nstale builds: " << s.staleNamespaces << " (" << formatBytes(s.staleBytes) << ", removed by `pcflow cache gc`)\n";
+    } else if (gc->parsed()) {
+      std::optional<std::uintmax_t> maxBytes;
+      std::optional<std::chrono::seconds> maxAge;
+      try {
+        if (!args->maxSize.empty()) maxBytes = parseBytes(args->maxSize);
+        if (!args->maxAge.empty()) maxAge = parseDuration(args->maxAge);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "cache gc: " << e.what() << '\n';
+        return int(kInvalid);
+      }
+      const auto result = cache.gc(maxBytes, maxAge);
+      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << '\n';
+    } else if (clear->parsed()) {
+      const auto result = cache.clear();
+      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << '\n';
+    }
+    return int(kOk);
+  };
+}
+
+}  // namespace pcflow::cli

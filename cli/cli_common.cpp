@@ -1,0 +1,68 @@
+#include "cli_common.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "pcflow/nodes/builtin.hpp"
+
+namespace pcflow::cli {
+
+const Registry& builtinRegistry() {
+  static const Registry registry = [] {
+    Registry built;
+    registerBuiltinNodes(built);
+    return built;
+  }();
+  return registry;
+}
+
+std::optional<Pipeline> loadOrReport(const std::string& file, const std::vector<std::string>& overrides) {
+  try {
+    return loadPipelineFile(file, builtinRegistry(), {.overrides = overrides});
+  } catch (const PipelineError& error) {
+    for (const auto& diagnostic : error.diagnostics()) std::cerr << diagnostic.text() << '\n';
+    const std::size_t count = error.diagnostics().size();
+    std::cerr << file << ": " << count << (count == 1 ? " error" : " errors") << ", nothing was run\n";
+    return std::nullopt;
+  }
+}
+
+static double parseNumberWithSuffix(const std::string& text, std::string& suffix) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("not a number: '" + text + "'");
+  }
+  suffix = text.substr(used);
+  if (value < 0) throw std::invalid_argument("negative: '" + text + "'");
+  return value;
+}
+
+std::uintmax_t parseBytes(const std::string& text) {
+  std::string suffix;
+  const double value = parseNumberWithSuffix(text, suffix);
+  double scale = 1;
+  if (suffix.empty() || suffix == "B") scale = 1;
+  else if (suffix == "K" || suffix == "k" || suffix == "KB" || suffix == "kB") scale = 1e3;
+  else if (suffix == "M" || suffix == "MB") scale = 1e6;
+  else if (suffix == "G" || suffix == "GB") scale = 1e9;
+  else if (suffix == "T" || suffix == "TB") scale = 1e12;
+  else throw std::invalid_argument("unknown size unit in '" + text + "' (use K, M, G or T)");
+  return static_cast<std::uintmax_t>(value * scale);
+}
+
+std::chrono::seconds parseDuration(const std::string& text) {
+  std::string suffix;
+  const double value = parseNumberWithSuffix(text, suffix);
+  double scale = 1;
+  if (suffix.empty() || suffix == "s") scale = 1;
+  else if (suffix == "m" || suffix == "min") scale = 60;
+  else if (suffix == "h") scale = 3600;
+  else if (suffix == "d") scale = 86400;
+  else throw std::invalid_argument("unknown duration unit in '" + text + "' (use s, m, h or d)");
+  return std::chrono::seconds(static_cast<std::int64_t>(value * scale));
+}
+
+}  // namespace pcflow::cli

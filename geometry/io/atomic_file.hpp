@@ -1,0 +1,36 @@
+// A file that appears under its final name complete or not at all.
+#pragma once
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+
+namespace pcflow {
+
+// Writes go to a temporary file next to the final one (same folder, so the
+// rename cannot cross file systems), named .NAME.tmp-PID-COUNTER. commit()
+// flushes, fsyncs and renames it onto the final name; if commit() is never
+// reached (an exception, a cancelled run) the destructor removes it, and the
+// final name keeps whatever it held before.
+class AtomicFile {
+ public:
+  // FormatError "cannot write 'PATH': ..." when the folder does not exist, is
+  // not writable, or PATH is a folder.
+  explicit AtomicFile(const std::filesystem::path& finalPath);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ostream& stream();
+  // FormatError "cannot write 'PATH': <strerror>" on any failure (a write
+  // error such as a full disk, fsync, rename); the temp file is then removed.
+  void commit();
+
+  const std::filesystem::path& path() const;      // the final name
+  const std::filesystem::path& tempPath() const;  // where the bytes are until commit()
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pcflow

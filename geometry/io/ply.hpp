@@ -1,0 +1,41 @@
+// PLY point files (Turk's Stanford format): ascii, binary_little_endian and
+// binary_big_endian in, binary_little_endian or ascii out.
+#pragma once
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "pcflow/geometry/io/point_table.hpp"
+#include "pcflow/geometry/io/read_options.hpp"
+
+namespace pcflow {
+
+// The vertex element of a PLY file. Every scalar vertex property becomes a
+// column by the rules of layoutColumns() (x y z -> positions, nx ny nz ->
+// "normal", red green blue -> "color", NAME_x NAME_y NAME_z -> NAME, ...);
+// integer PLY types give integer columns. List properties of the vertex
+// element are skipped with a warning; other elements (face, range_grid, ...)
+// are parsed past wherever they sit. Accepts every PLY scalar type name
+// (char uchar short ushort int uint float double and int8 ... float64),
+// comment and obj_info lines, CRLF and trailing blanks. Throws FormatError
+// naming the file and, for header problems, the header line.
+PointTable readPly(const std::filesystem::path& file, const ReadOptions& options = {});
+
+// The columns readPly would produce, from the header alone.
+std::vector<std::string> probePlyColumns(const std::filesystem::path& file);
+
+enum class PlyEncoding { binary_little_endian, ascii };
+
+// Writes `table` as one vertex element: x y z as double, then every column
+// (normal -> nx ny nz, color -> red green blue, other width 3 -> NAME_x
+// NAME_y NAME_z, width 1 -> NAME, other widths -> NAME_0 .. NAME_{w-1});
+// integer columns as int, others as double. readPly gives the table back
+// exactly. Throws FormatError, calling the output `outputName`, for a table it
+// cannot represent (inconsistent column sizes, names with blanks or that
+// collide, an integer column value that is not an int32).
+void writePly(const PointTable& table, std::ostream& out,
+              PlyEncoding encoding = PlyEncoding::binary_little_endian,
+              const std::string& outputName = "PLY output");
+
+}  // namespace pcflow

@@ -1,0 +1,23 @@
+// Writing a point table to a file, atomically (temp file + rename), and the
+// number formatting the text writers share.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "pcflow/geometry/io/point_table.hpp"
+
+namespace pcflow {
+
+enum class PointFormat { ply, ply_ascii, xyz };
+
+// Writes through AtomicFile: on any failure (FormatError "cannot write
+// 'path': ...") the final name keeps whatever it held before.
+void writePoints(const PointTable& table, const std::filesystem::path& file,
+                 PointFormat format = PointFormat::ply);
+
+// Appends the shortest decimal form that reads back as exactly `value`
+// (std::to_chars; never more digits than max_digits10). "nan"/"inf" for
+// non-finite values, which the readers accept.
+void appendDecimal(std::string& out, double value);
+
+}  // namespace pcflow

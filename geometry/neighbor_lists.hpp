@@ -1,0 +1,35 @@
+// Per-point neighbor lists in compressed sparse row (CSR) form: the payload
+// of the `Neighbors` value (DESIGN.md, "Values").
+#pragma once
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+// Point i's neighbors are indices[offsets[i] .. offsets[i+1]), with their
+// squared distances to point i at the same positions of sqDistances. Each
+// list is sorted by (squared distance, then index), so ties are broken the
+// same way whatever built the lists and whatever the thread count.
+struct NeighborLists {
+  std::vector<std::size_t> offsets;  // size() + 1 entries, offsets[0] == 0
+  std::vector<Index> indices;        // offsets.back() entries
+  std::vector<double> sqDistances;   // offsets.back() entries
+
+  // Number of points (lists); 0 for default-constructed lists.
+  std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+
+  // Point i's neighbor indices, nearest first.
+  std::span<const Index> of(std::size_t i) const {
+    return std::span<const Index>(indices).subspan(offsets[i], offsets[i + 1] - offsets[i]);
+  }
+
+  // Squared distances of of(i), in the same order.
+  std::span<const double> sqDistancesOf(std::size_t i) const {
+    return std::span<const double>(sqDistances).subspan(offsets[i], offsets[i + 1] - offsets[i]);
+  }
+};
+
+}  // namespace pcflow

@@ -1,0 +1,86 @@
+#include "pcflow/geometry/pca_frames.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pcflow/geometry/fits/plane_fit.hpp"
+#include "pcflow/geometry/parallel.hpp"
+
+namespace pcflow {
+namespace {
+
+void checkInputs(Positions points, const NeighborLists& neighbors, const PcaFrameOptions& options) {
+  if (!(options.radius >= 0) || !std::isfinite(options.radius))
+    throw std::invalid_argument("PCA frames: the radius must be 0 (each neighborhood's own) or a "
+                                "positive finite number, got " +
+                                std::to_string(options.radius));
+  const std::size_t n = points.size();
+  if (neighbors.size() != n)
+    throw std::invalid_argument("PCA frames: the neighbor lists are for " +
+                                std::to_string(neighbors.size()) + " points, the cloud has " +
+                                std::to_string(n));
+  if (n == 0) return;
+  if (neighbors.offsets.front() != 0 || neighbors.offsets.back() != neighbors.indices.size() ||
+      !std::is_sorted(neighbors.offsets.begin(), neighbors.offsets.end()))
+    throw std::invalid_argument("PCA frames: malformed neighbor lists (offsets)");
+  const auto bad = std::find_if(neighbors.indices.begin(), neighbors.indices.end(),
+                                [n](Index j) { return j >= n; });
+  if (bad != neighbors.indices.end())
+    throw std::invalid_argument("PCA frames: neighbor index " + std::to_string(*bad) +
+                                " is out of range for a cloud of " + std::to_string(n) +
+                                " points");
+}
+
+}  // namespace
+
+PcaFrames pcaFrames(Positions points, const NeighborLists& neighbors,
+                    const PcaFrameOptions& options, const ProgressFn& progress) {
+  checkInputs(points, neighbors, options);
+  const std::size_t n = points.size();
+  PcaFrames frames;
+  frames.centroid.resize(n);
+  frames.normal.resize(n);
+  frames.tangent.resize(n);
+  frames.bitangent.resize(n);
+  frames.eigenvalues.resize(n);
+  frames.surfaceVariation.resize(n);
+  frames.status.resize(n);
+
+  parallelFor(
+      n,
+      [&](std::size_t i) {
+        const std::span<const Index> nbrs = neighbors.of(i);
+        const Vec3& query = points[i];
+        thread_local std::vector<double> distances;
+        distances.resize(nbrs.size());
+        double farthest = 0;
+        for (std::size_t j = 0; j < nbrs.size(); ++j) {
+          distances[j] = (points[nbrs[j]] - query).norm();
+          farthest = std::max(farthest, distances[j]);
+        }
+        // eq. 57 with r = options.radius, or r = the farthest neighbor. t = d / r
+        // is a division, not a product with 1 / r, so that the farthest
+        // neighbor gets t = 1 exactly (and weight 0, not 1e-32). When every
+        // neighbor sits on the query (r = 0), t = 0 for all of them.
+        const double radius = options.radius > 0 ? options.radius : farthest;
+        PlaneFit fit;
+        fit.init(query);
+        for (std::size_t j = 0; j < nbrs.size(); ++j) {
+          const double t = radius > 0 ? distances[j] / radius : 0.0;
+          fit.add(points[nbrs[j]], kernelWeight(options.kernel, t));
+        }
+        frames.status[i] = fit.finalize();
+        frames.centroid[i] = fit.centroid();
+        frames.normal[i] = fit.normal();
+        frames.tangent[i] = fit.tangent();
+        frames.bitangent[i] = fit.bitangent();
+        frames.eigenvalues[i] = fit.eigenvalues();
+        frames.surfaceVariation[i] = fit.surfaceVariation();
+      },
+      progress);
+  return frames;
+}
+
+}  // namespace pcflow

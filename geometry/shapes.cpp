@@ -1,0 +1,295 @@
+#include "pcflow/geometry/shapes.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pcflow/geometry/implicit_curvature.hpp"
+#include "pcflow/geometry/parallel.hpp"
+#include "pcflow/geometry/random.hpp"
+
+namespace pcflow {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+constexpr std::array<std::string_view, 7> kShapeNames = {"sphere", "torus", "ellipsoid", "plane",
+                                                         "wave1",  "wave2", "sharp"};
+
+// A sample and the first two derivatives of its implicit function there.
+struct SurfacePoint {
+  Vec3 position;
+  Vec3 gradient;
+  Mat3 hessian;
+};
+
+// Uniform on the unit sphere by Archimedes' hat-box theorem: z uniform in
+// [-1, 1] and the azimuth uniform give equal area to equal z-bands, so the
+// density is exactly uniform (no normalised Gaussian triple, no rejection).
+Vec3 unitSpherePoint(Random& rng) {
+  const double z = rng.uniform(-1, 1);
+  const double azimuth = rng.uniform(0, kTwoPi);
+  const double ringRadius = std::sqrt(std::max(0.0, 1 - z * z));
+  return {ringRadius * std::cos(azimuth), ringRadius * std::sin(azimuth), z};
+}
+
+// F = |x|^2 - R^2: ∇F = 2x (outward), ∇²F = 2I.
+SurfacePoint sampleSphere(const SampleOptions& options, Random& rng) {
+  const Vec3 position = options.radius * unitSpherePoint(rng);
+  return {position, 2 * position, 2 * Mat3::Identity()};
+}
+
+// F = x^2/a^2 + y^2/b^2 + z^2/c^2 - 1, the image of the unit sphere under
+// x = D u, D = diag(a, b, c). Nanson's formula gives the area element
+// dA_E = det D |D^-1 u| dA_S = abc sqrt(u_x^2/a^2 + u_y^2/b^2 + u_z^2/c^2) dA_S,
+// so u uniform on the sphere is accepted with probability
+// min(a, b, c) |D^-1 u| <= 1 (|D^-1 u| <= |u| / min(a, b, c) since |u| = 1):
+// proportional to the stretch, and at least min/max per try.
+SurfacePoint sampleEllipsoid(const SampleOptions& options, Random& rng) {
+  const Vec3& axes = options.semiAxes;
+  const Vec3 inverseSquared = axes.cwiseProduct(axes).cwiseInverse();
+  const double smallestAxis = axes.minCoeff();
+  Vec3 u;
+  do {
+    u = unitSpherePoint(rng);
+  } while (!(rng.uniform() < smallestAxis * std::sqrt(u.cwiseProduct(u).dot(inverseSquared))));
+  const Vec3 position = axes.cwiseProduct(u);
+  return {position, 2 * position.cwiseProduct(inverseSquared),
+          Mat3((2 * inverseSquared).asDiagonal())};
+}
+
+// Parametrisation p(u, v) = ((R + r cos v) cos u, (R + r cos v) sin u, r sin v)
+// with area element |p_u × p_v| du dv = r (R + r cos v) du dv: u uniform, and
+// v uniform accepted with probability (R + r cos v) / (R + r).
+// F = (ρ - R)^2 + z^2 - r^2 with ρ = |p_xy| and ρ̂ = p_xy / ρ:
+// ∇F = 2(ρ - R) ρ̂ + 2z e_z (outward: away from the ring point R ρ̂),
+// ∇²F = 2 ρ̂ρ̂^T + 2 (ρ - R)/ρ (I_xy - ρ̂ρ̂^T) + 2 e_z e_z^T.
+SurfacePoint sampleTorus(const SampleOptions& options, Random& rng) {
+  const double ringRadius = options.majorRadius, tubeRadius = options.minorRadius;
+  const double u = rng.uniform(0, kTwoPi);
+  double v = 0;
+  do {
+    v = rng.uniform(0, kTwoPi);
+  } while (!(rng.uniform() * (ringRadius + tubeRadius) < ringRadius + tubeRadius * std::cos(v)));
+  const double distanceToAxis = ringRadius + tubeRadius * std::cos(v);
+  const Vec3 position(distanceToAxis * std::cos(u), distanceToAxis * std::sin(u),
+                      tubeRadius * std::sin(v));
+
+  const double rho = std::hypot(position.x(), position.y());
+  const Vec3 radial(position.x() / rho, position.y() / rho, 0);
+  const Vec3 axis = Vec3::UnitZ();
+  const Mat3 radialProjector = radial * radial.transpose();
+  const Mat3 planeProjector = Vec3(1, 1, 0).asDiagonal();
+  const Vec3 gradient = 2 * (rho - ringRadius) * radial + 2 * position.z() * axis;
+  const Mat3 hessian = 2 * radialProjector +
+                       2 * (rho - ringRadius) / rho * (planeProjector - radialProjector) +
+                       2 * axis * axis.transpose();
+  return {position, gradient, hessian};
+}
+
+// f and its first two derivatives at (x, y).
+struct HeightDerivatives {
+  double f = 0, fx = 0, fy = 0, fxx = 0, fxy = 0, fyy = 0;
+};
+
+HeightDerivatives heightField(const SampleOptions& options, double x, double y) {
+  HeightDerivatives h;
+  switch (options.shape) {
+    case Shape::wave1: {
+      const double amplitude = options.waveAmplitude, frequency = options.waveFrequency;
+      const double c = std::cos(frequency * x), s = std::sin(frequency * x);
+      h.f = amplitude * c;
+      h.fx = -amplitude * frequency * s;
+      h.fxx = -amplitude * frequency * frequency * c;
+      break;
+    }
+    case Shape::wave2: {
+      const double amplitude = options.waveAmplitude, frequency = options.waveFrequency;
+      const double cx = std::cos(frequency * x), sx = std::sin(frequency * x);
+      const double cy = std::cos(frequency * y), sy = std::sin(frequency * y);
+      const double curvatureScale = amplitude * frequency * frequency;
+      h.f = amplitude * cx * cy;
+      h.fx = -amplitude * frequency * sx * cy;
+      h.fy = -amplitude * frequency * cx * sy;
+      h.fxx = -curvatureScale * cx * cy;
+      h.fyy = -curvatureScale * cx * cy;
+      h.fxy = curvatureScale * sx * sy;
+      break;
+    }
+    case Shape::sharp: {
+      // f = -g(x - c) - g(x + c), g(t) = exp(-t^2/s^2),
+      // g'(t) = -2t/s^2 g(t), g''(t) = (4t^2/s^4 - 2/s^2) g(t).
+      const double sq = options.sharpWidth * options.sharpWidth;
+      for (const double t : {x - options.sharpCenter, x + options.sharpCenter}) {
+        const double g = std::exp(-t * t / sq);
+        h.f -= g;
+        h.fx += 2 * t / sq * g;
+        h.fxx -= (4 * t * t / (sq * sq) - 2 / sq) * g;
+      }
+      break;
+    }
+    default:  // plane: f = 0
+      break;
+  }
+  return h;
+}
+
+// A proven upper bound of the area stretch sqrt(1 + |∇f|^2) on the domain,
+// for rejection sampling (a bound below the true maximum would bias the
+// density, one above it only costs tries).
+//   plane: |∇f| = 0, bound 1.
+//   wave1: |f_x| = Aω |sin ωx| <= Aω.
+//   wave2: |∇f|^2 = (Aω)^2 (sin²ωx cos²ωy + cos²ωx sin²ωy) and, with
+//     p = sin²ωx, q = sin²ωy in [0, 1], p(1-q) + (1-p)q = 1 - pq - (1-p)(1-q)
+//     <= 1, so |∇f| <= Aω.
+//   sharp: |g'(t)| = (2|t|/s^2) exp(-t^2/s^2) is maximal where
+//     d/dt [t exp(-t^2/s^2)] = (1 - 2t^2/s^2) exp(..) = 0, i.e. t^2 = s^2/2,
+//     so |g'| <= sqrt(2) e^{-1/2} / s and, by the triangle inequality over
+//     the two troughs, |f_x| <= 2 sqrt(2) e^{-1/2} / s (≈ 17.2 for s = 0.1;
+//     the default's acceptance rate is about 1/7).
+double stretchBound(const SampleOptions& options) {
+  switch (options.shape) {
+    case Shape::wave1:
+    case Shape::wave2: {
+      const double slope = std::abs(options.waveAmplitude * options.waveFrequency);
+      return std::sqrt(1 + slope * slope);
+    }
+    case Shape::sharp: {
+      const double slope = 2 * std::sqrt(2.0) * std::exp(-0.5) / options.sharpWidth;
+      return std::sqrt(1 + slope * slope);
+    }
+    default:
+      return 1;
+  }
+}
+
+// F = z - f(x, y): ∇F = (-f_x, -f_y, 1) (so n_z > 0), ∇²F = -[f_xx f_xy 0; f_xy f_yy 0; 0 0 0].
+// (x, y) uniform on the square accepted with probability
+// sqrt(1 + |∇f|^2) / bound, the area element of the graph over dx dy.
+SurfacePoint sampleHeightField(const SampleOptions& options, double bound, Random& rng) {
+  const double w = options.halfWidth;
+  double x = 0, y = 0;
+  HeightDerivatives h;
+  do {
+    x = rng.uniform(-w, w);
+    y = rng.uniform(-w, w);
+    h = heightField(options, x, y);
+  } while (!(rng.uniform() * bound < std::sqrt(1 + h.fx * h.fx + h.fy * h.fy)));
+  Mat3 hessian;
+  hessian << -h.fxx, -h.fxy, 0, -h.fxy, -h.fyy, 0, 0, 0, 0;
+  return {Vec3(x, y, h.f), Vec3(-h.fx, -h.fy, 1), hessian};
+}
+
+void requirePositive(double value, const char* name) {
+  if (!(value > 0) || !std::isfinite(value))
+    throw std::invalid_argument(std::string("sampleShape: ") + name +
+                                " must be positive and finite, got " + std::to_string(value));
+}
+
+void requireFinite(double value, const char* name) {
+  if (!std::isfinite(value))
+    throw std::invalid_argument(std::string("sampleShape: ") + name + " must be finite, got " +
+                                std::to_string(value));
+}
+
+void validate(const SampleOptions& options) {
+  switch (options.shape) {
+    case Shape::sphere:
+      requirePositive(options.radius, "radius");
+      break;
+    case Shape::torus:
+      requirePositive(options.minorRadius, "minorRadius");
+      requirePositive(options.majorRadius, "majorRadius");
+      if (!(options.minorRadius < options.majorRadius))
+        throw std::invalid_argument(
+            "sampleShape: the torus needs minorRadius < majorRadius (a ring torus), got r = " +
+            std::to_string(options.minorRadius) + ", R = " + std::to_string(options.majorRadius));
+      break;
+    case Shape::ellipsoid:
+      requirePositive(options.semiAxes.x(), "semiAxes.x");
+      requirePositive(options.semiAxes.y(), "semiAxes.y");
+      requirePositive(options.semiAxes.z(), "semiAxes.z");
+      break;
+    case Shape::plane:
+    case Shape::wave1:
+    case Shape::wave2:
+    case Shape::sharp:
+      requirePositive(options.halfWidth, "halfWidth");
+      if (options.shape == Shape::wave1 || options.shape == Shape::wave2) {
+        requireFinite(options.waveAmplitude, "waveAmplitude");
+        requireFinite(options.waveFrequency, "waveFrequency");
+      }
+      if (options.shape == Shape::sharp) {
+        requireFinite(options.sharpCenter, "sharpCenter");
+        requirePositive(options.sharpWidth, "sharpWidth");
+      }
+      break;
+  }
+}
+
+}  // namespace
+
+SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progress) {
+  validate(options);
+  const std::size_t count = options.count;
+  SampledShape result;
+  result.positions.resize(count);
+  result.normal.resize(count);
+  result.dmin.resize(count);
+  result.dmax.resize(count);
+  result.kmin.resize(count);
+  result.kmax.resize(count);
+  result.meanCurvature.resize(count);
+  result.gaussCurvature.resize(count);
+
+  const double bound = stretchBound(options);
+  parallelFor(
+      count,
+      [&](std::size_t i) {
+        Random rng(options.seed, i);
+        SurfacePoint point;
+        switch (options.shape) {
+          case Shape::sphere: point = sampleSphere(options, rng); break;
+          case Shape::torus: point = sampleTorus(options, rng); break;
+          case Shape::ellipsoid: point = sampleEllipsoid(options, rng); break;
+          case Shape::plane:
+          case Shape::wave1:
+          case Shape::wave2:
+          case Shape::sharp: point = sampleHeightField(options, bound, rng); break;
+        }
+        const SurfaceDifferential truth = implicitSurfaceDifferential(point.gradient, point.hessian);
+        result.positions[i] = point.position;
+        result.normal[i] = truth.normal;
+        result.dmin[i] = truth.dmin;
+        result.dmax[i] = truth.dmax;
+        result.kmin[i] = truth.kmin;
+        result.kmax[i] = truth.kmax;
+        result.meanCurvature[i] = truth.meanCurvature;
+        result.gaussCurvature[i] = truth.gaussCurvature;
+      },
+      progress);
+  return result;
+}
+
+std::string_view shapeName(Shape shape) {
+  const auto index = static_cast<std::size_t>(shape);
+  if (index >= kShapeNames.size()) throw std::invalid_argument("shapeName: not a Shape value");
+  return kShapeNames[index];
+}
+
+Shape parseShape(std::string_view name) {
+  for (std::size_t i = 0; i < kShapeNames.size(); ++i)
+    if (kShapeNames[i] == name) return static_cast<Shape>(i);
+  std::string valid;
+  for (const std::string_view known : kShapeNames) {
+    if (!valid.empty()) valid += ", ";
+    valid += known;
+  }
+  throw std::invalid_argument("unknown shape \"" + std::string(name) + "\"; valid shapes: " + valid);
+}
+
+std::span<const std::string_view> shapeNames() { return kShapeNames; }
+
+}  // namespace pcflow

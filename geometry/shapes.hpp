@@ -1,0 +1,89 @@
+// Analytic shapes sampled uniformly by area, with exact ground truth
+// (normal, principal curvatures and directions, H, K) at every sample: the
+// test bed of every estimator in pcflow (survey §6.2: shapes scaled to
+// about [-1, 1]^3, ground truth from the implicit form).
+//
+//   SampledShape torus = sampleShape({.shape = Shape::torus, .count = 50000, .seed = 1});
+//
+// Shapes, all centred at the origin:
+//   sphere     |x|^2 = R^2                                      radius
+//   torus      (sqrt(x^2 + y^2) - R)^2 + z^2 = r^2, axis z      majorRadius R, minorRadius r
+//   ellipsoid  x^2/a^2 + y^2/b^2 + z^2/c^2 = 1                   semiAxes (a, b, c)
+//   plane      z = 0                                   height fields on (x, y) in [-w, w]^2
+//   wave1      z = A cos(ω x)                                   (halfWidth w)
+//   wave2      z = A cos(ω x) cos(ω y)                          waveAmplitude A, waveFrequency ω
+//   sharp      z = -exp(-(x - c)^2 / s^2) - exp(-(x + c)^2 / s^2)   sharpCenter c, sharpWidth s
+// With the defaults the torus spans [-1.35, 1.35] in x and y, sharp dips to
+// z = -1 - e^-4 ≈ -1.018; all others lie in [-1, 1]^3.
+//
+// Conventions (those of implicit_curvature.hpp): closed shapes have outward
+// normals, height fields the normal with n_z > 0; curvature is positive
+// where the surface bends away from the normal (outward sphere: +1/R);
+// kmin <= kmax, H = (kmin + kmax)/2, K = kmin kmax; (dmin, dmax, normal) is
+// right-handed and orthonormal, and on umbilic points (sphere, plane) it is
+// tangentBasis(normal).
+//
+// Determinism: sample i is drawn from Random(seed, i) alone (its rejection
+// loop consumes only that stream), so the output is bit-identical at any
+// thread count, and sample i does not depend on `count`.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "pcflow/geometry/progress.hpp"
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+enum class Shape { sphere, torus, ellipsoid, plane, wave1, wave2, sharp };
+
+struct SampleOptions {
+  Shape shape = Shape::sphere;
+  std::size_t count = 10000;      // number of samples
+  std::uint64_t seed = 0;         // sample i uses Random(seed, i)
+
+  double radius = 1;              // sphere radius R > 0
+  double majorRadius = 1;         // torus: ring radius R (centre of the tube)
+  double minorRadius = 0.35;      // torus: tube radius r, 0 < r < R
+  Vec3 semiAxes = Vec3(1, 0.6, 0.4);  // ellipsoid: a, b, c > 0 along x, y, z
+
+  double halfWidth = 1;           // height fields: (x, y) uniform in [-w, w]^2, w > 0
+  double waveAmplitude = 0.2;     // wave1, wave2: A
+  double waveFrequency = 5;       // wave1, wave2: ω (radians per unit length)
+  double sharpCenter = 0.1;       // sharp: the two troughs sit at x = ±c
+  double sharpWidth = 0.1;        // sharp: s > 0 (the default s^2 = 0.01)
+};
+
+// One array per quantity, all of length `count`; names follow the
+// PointCloud column names (docs/attributes.md).
+struct SampledShape {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normal;       // unit, outward (closed) or n_z > 0 (height fields)
+  std::vector<Vec3> dmin;         // unit principal directions; dmax = normal × dmin
+  std::vector<Vec3> dmax;
+  std::vector<double> kmin;       // kmin <= kmax
+  std::vector<double> kmax;
+  std::vector<double> meanCurvature;   // (kmin + kmax) / 2
+  std::vector<double> gaussCurvature;  // kmin kmax
+};
+
+// Samples options.count points uniformly by area on options.shape, in
+// parallel; progress receives the number of samples finished. Throws
+// std::invalid_argument when a parameter of the chosen shape is out of its
+// range (non-positive radius, r >= R, ...); parameters of other shapes are
+// ignored.
+SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progress = {});
+
+// "sphere", "torus", ... (the enumerator's name).
+std::string_view shapeName(Shape shape);
+
+// Inverse of shapeName; throws std::invalid_argument naming the valid shapes.
+Shape parseShape(std::string_view name);
+
+// All shape names, in the enumeration's order.
+std::span<const std::string_view> shapeNames();
+
+}  // namespace pcflow

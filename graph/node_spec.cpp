@@ -1,0 +1,101 @@
+#include "pcflow/graph/node_spec.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pcflow {
+
+NodeSpec::NodeSpec(std::string type, std::string summary)
+    : type_(std::move(type)), summary_(std::move(summary)) {}
+
+NodeSpec& NodeSpec::version(int value) {
+  version_ = value;
+  return *this;
+}
+
+NodeSpec& NodeSpec::category(std::string name) {
+  category_ = std::move(name);
+  return *this;
+}
+
+NodeSpec& NodeSpec::input(std::string name, const TypeInfo& type, PortOptions options) {
+  if (findInput(name)) throw std::logic_error(type_ + ": duplicate input '" + name + "'");
+  inputs_.push_back({std::move(name), &type, std::move(options)});
+  return *this;
+}
+
+NodeSpec& NodeSpec::output(std::string name, const TypeInfo& type, PortOptions options) {
+  if (findOutput(name)) throw std::logic_error(type_ + ": duplicate output '" + name + "'");
+  outputs_.push_back({std::move(name), &type, std::move(options)});
+  return *this;
+}
+
+NodeSpec& NodeSpec::param(Param param) {
+  if (findParam(param.name())) throw std::logic_error(type_ + ": duplicate parameter '" + param.name() + "'");
+  param.finalize();
+  params_.push_back(std::move(param));
+  return *this;
+}
+
+NodeSpec& NodeSpec::nondeterministic() {
+  deterministic_ = false;
+  return *this;
+}
+
+NodeSpec& NodeSpec::probeColumns(std::string outputPort, ColumnProbe probe) {
+  probes_.emplace_back(std::move(outputPort), std::move(probe));
+  return *this;
+}
+
+NodeSpec& NodeSpec::doc(std::string markdown) {
+  doc_ = std::move(markdown);
+  return *this;
+}
+
+template <class Items>
+static auto findNamed(const Items& items, std::string_view name) -> decltype(&items.front()) {
+  for (const auto& item : items)
+    if (item.name == name) return &item;
+  return nullptr;
+}
+
+const PortSpec* NodeSpec::findInput(std::string_view name) const { return findNamed(inputs_, name); }
+const PortSpec* NodeSpec::findOutput(std::string_view name) const { return findNamed(outputs_, name); }
+
+const Param* NodeSpec::findParam(std::string_view name) const {
+  for (const auto& param : params_)
+    if (param.name() == name) return &param;
+  return nullptr;
+}
+
+std::vector<std::string> NodeSpec::inputNames() const {
+  std::vector<std::string> names;
+  for (const auto& port : inputs_) names.push_back(port.name);
+  return names;
+}
+
+std::vector<std::string> NodeSpec::outputNames() const {
+  std::vector<std::string> names;
+  for (const auto& port : outputs_) names.push_back(port.name);
+  return names;
+}
+
+std::vector<std::string> NodeSpec::paramNames() const {
+  std::vector<std::string> names;
+  for (const auto& param : params_) names.push_back(param.name());
+  return names;
+}
+
+const PortSpec* NodeSpec::passedInput(const PortSpec& output) const {
+  if (!output.options.passes.empty()) return findInput(output.options.passes);
+  const PortSpec* same = findInput(output.name);
+  return same && same->type == output.type ? same : nullptr;
+}
+
+const ColumnProbe* NodeSpec::columnProbe(std::string_view outputPort) const {
+  for (const auto& [port, probe] : probes_)
+    if (port == outputPort) return &probe;
+  return nullptr;
+}
+
+}  // namespace pcflow

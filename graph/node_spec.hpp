@@ -1,0 +1,85 @@
+// The schema of a node type: ports, parameters, version and documentation.
+// Validation, `pcflow describe`, docs/nodes.md and cache keys all read it.
+#pragma once
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pcflow/graph/param.hpp"
+#include "pcflow/graph/type_info.hpp"
+
+namespace pcflow {
+
+struct PortOptions {
+  std::vector<std::string> needs{};  // PointCloud columns the input must carry
+  std::vector<std::string> adds{};   // PointCloud columns the output adds
+  // The input whose columns flow through to this output. Empty: the input of
+  // the same name, when there is one of type PointCloud.
+  std::string passes{};
+  bool optional = false;  // an input that may stay unwired
+  bool multiple = false;  // an input that takes a list of wires
+  std::string doc{};
+};
+
+struct PortSpec {
+  std::string name;
+  const TypeInfo* type = nullptr;
+  PortOptions options;
+
+  std::string typeName() const { return std::string(type->name()); }
+};
+
+// Columns an output will carry, computed before anything runs from the
+// node's parameters and the columns of its passed input (nullopt when those
+// are unknown): ReadPoints reads the file header, AttachColumns adds the
+// columns it names. Returns nullopt when it cannot tell; throws
+// std::exception when the parameters are unusable (a missing file), which the
+// loader reports as a pipeline error.
+using ColumnProbe = std::function<std::optional<std::vector<std::string>>(
+    const ParamValues& params, const std::optional<std::vector<std::string>>& passedColumns)>;
+
+class NodeSpec {
+ public:
+  NodeSpec(std::string type, std::string summary);
+
+  NodeSpec& version(int value);
+  NodeSpec& category(std::string name);
+  NodeSpec& input(std::string name, const TypeInfo& type, PortOptions options = {});
+  NodeSpec& output(std::string name, const TypeInfo& type, PortOptions options = {});
+  NodeSpec& param(Param param);
+  // The node cannot promise the same output for the same inputs: never cached.
+  NodeSpec& nondeterministic();
+  NodeSpec& probeColumns(std::string outputPort, ColumnProbe probe);
+  NodeSpec& doc(std::string markdown);  // longer description for the node reference
+
+  const std::string& type() const { return type_; }
+  const std::string& summary() const { return summary_; }
+  int implementationVersion() const { return version_; }
+  const std::string& categoryName() const { return category_; }
+  const std::vector<PortSpec>& inputs() const { return inputs_; }
+  const std::vector<PortSpec>& outputs() const { return outputs_; }
+  const std::vector<Param>& params() const { return params_; }
+  bool deterministic() const { return deterministic_; }
+  bool isSink() const { return outputs_.empty(); }
+  const std::string& docText() const { return doc_; }
+  const PortSpec* findInput(std::string_view name) const;
+  const PortSpec* findOutput(std::string_view name) const;
+  const Param* findParam(std::string_view name) const;
+  std::vector<std::string> inputNames() const;
+  std::vector<std::string> outputNames() const;
+  std::vector<std::string> paramNames() const;
+  // The input whose columns flow into `output` (see PortOptions::passes).
+  const PortSpec* passedInput(const PortSpec& output) const;
+  const ColumnProbe* columnProbe(std::string_view outputPort) const;
+
+ private:
+  std::string type_, summary_, category_ = "other", doc_;
+  int version_ = 1;
+  std::vector<PortSpec> inputs_, outputs_;
+  std::vector<Param> params_;
+  bool deterministic_ = true;
+  std::vector<std::pair<std::string, ColumnProbe>> probes_;
+};
+
+}  // namespace pcflow

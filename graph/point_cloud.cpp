@@ -1,0 +1,223 @@
+#include "pcflow/graph/point_cloud.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "pcflow/graph/compare_util.hpp"
+
+namespace pcflow {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 buffers are read as doubles");
+
+Column::Column(std::string name, int width, bool integer, std::shared_ptr<const void> owner,
+               const double* data, std::size_t count)
+    : name_(std::move(name)), width_(width), integer_(integer), owner_(std::move(owner)),
+      data_(data), count_(count) {}
+
+Column Column::fromValues(std::string name, int width, bool integer, std::vector<double> values) {
+  if (width < 1) throw std::invalid_argument("column '" + name + "': width must be at least 1");
+  if (values.size() % static_cast<std::size_t>(width) != 0)
+    throw std::invalid_argument("column '" + name + "': value count is not a multiple of its width");
+  auto owner = std::make_shared<const std::vector<double>>(std::move(values));
+  const double* data = owner->data();
+  const std::size_t count = owner->size();
+  return Column(std::move(name), width, integer, std::move(owner), data, count);
+}
+
+Column Column::scalars(std::string name, std::vector<double> values, bool integer) {
+  return fromValues(std::move(name), 1, integer, std::move(values));
+}
+
+Column Column::vectors(std::string name, std::vector<Vec3> values) {
+  auto owner = std::make_shared<const std::vector<Vec3>>(std::move(values));
+  const double* data = owner->empty() ? nullptr : owner->front().data();
+  const std::size_t count = 3 * owner->size();
+  return Column(std::move(name), 3, false, std::move(owner), data, count);
+}
+
+Column Column::renamed(std::string name) const {
+  Column copy = *this;
+  copy.name_ = std::move(name);
+  return copy;
+}
+
+std::span<const Vec3> Column::vec3() const {
+  if (width_ != 3)
+    throw std::invalid_argument("column '" + name_ + "' has width " + std::to_string(width_) +
+                                ", not 3");
+  return {reinterpret_cast<const Vec3*>(data_), rows()};
+}
+
+PointCloud::PointCloud() : positions_(std::make_shared<const std::vector<Vec3>>()) {}
+
+PointCloud::PointCloud(std::vector<Vec3> positions)
+    : positions_(std::make_shared<const std::vector<Vec3>>(std::move(positions))) {}
+
+PointCloud::PointCloud(std::shared_ptr<const std::vector<Vec3>> positions, std::vector<Column> columns)
+    : positions_(positions ? std::move(positions) : std::make_shared<const std::vector<Vec3>>()) {
+  for (auto& column : columns) *this = with(std::move(column));
+}
+
+std::vector<std::string> PointCloud::columnNames() const {
+  std::vector<std::string> names;
+  for (const auto& column : columns_) names.push_back(column.name());
+  return names;
+}
+
+const Column* PointCloud::find(std::string_view name) const {
+  for (const auto& column : columns_)
+    if (column.name() == name) return &column;
+  return nullptr;
+}
+
+const Column& PointCloud::column(std::string_view name) const {
+  if (const Column* found = find(name)) return *found;
+  std::string present;
+  for (const auto& column : columns_) present += (present.empty() ? "" : ", ") + column.name();
+  throw std::invalid_argument("the cloud has no column '" + std::string(name) + "' (it has: " +
+                              (present.empty() ? "none" : present) + ")");
+}
+
+std::span<const double> PointCloud::scalars(std::string_view name) const {
+  const Column& found = column(name);
+  if (found.width() != 1)
+    throw std::invalid_argument("column '" + std::string(name) + "' has width " +
+                                std::to_string(found.width()) + ", not 1");
+  return found.values();
+}
+
+std::span<const Vec3> PointCloud::vectors(std::string_view name) const { return column(name).vec3(); }
+
+PointCloud PointCloud::with(Column column) const {
+  if (column.rows() != size())
+    throw std::invalid_argument("column '" + column.name() + "' has " +
+                                std::to_string(column.rows()) + " rows; the cloud has " +
+                                std::to_string(size()) + " points");
+  PointCloud result = *this;
+  auto at = std::lower_bound(result.columns_.begin(), result.columns_.end(), column.name(),
+                             [](const Column& c, const std::string& name) { return c.name() < name; });
+  if (at != result.columns_.end() && at->name() == column.name())
+    *at = std::move(column);
+  else
+    result.columns_.insert(at, std::move(column));
+  return result;
+}
+
+PointCloud PointCloud::without(std::string_view name) const {
+  PointCloud result = *this;
+  std::erase_if(result.columns_, [&](const Column& c) { return c.name() == name; });
+  return result;
+}
+
+PointCloud PointCloud::withPositions(std::vector<Vec3> positions) const {
+  if (positions.size() != size())
+    throw std::invalid_argument("new positions have " + std::to_string(positions.size()) +
+                                " rows; the cloud has " + std::to_string(size()) + " points");
+  PointCloud result = *this;
+  result.positions_ = std::make_shared<const std::vector<Vec3>>(std::move(positions));
+  return result;
+}
+
+// ---- TypeInfo -------------------------------------------------------------
+
+template <>
+const TypeInfo& typeOf<PointCloud>() {
+  static const TypeInfoFor<PointCloud> info("PointCloud");
+  return info;
+}
+
+Digest digestValue(const PointCloud& cloud) {
+  Hasher hasher;
+  hasher.text("PointCloud").u64(cloud.size()).array(cloud.positions());
+  for (const auto& column : cloud.columns()) {
+    hasher.text(column.name()).u64(static_cast<std::uint64_t>(column.width()))
+        .u64(column.integer() ? 1 : 0).array(column.values());
+  }
+  return hasher.finish();
+}
+
+void serializeValue(const PointCloud& cloud, ByteWriter& out) {
+  out.array(cloud.positions());
+  out.put<std::uint64_t>(cloud.columns().size());
+  for (const auto& column : cloud.columns()) {
+    out.text(column.name());
+    out.put<std::int32_t>(column.width());
+    out.put<std::uint8_t>(column.integer() ? 1 : 0);
+    out.array(column.values());
+  }
+}
+
+std::shared_ptr<const void> deserializeValue(TypeTag<PointCloud>, ByteReader& in) {
+  auto positions = std::make_shared<const std::vector<Vec3>>(in.array<Vec3>());
+  const auto columnCount = in.get<std::uint64_t>();
+  std::vector<Column> columns;
+  for (std::uint64_t c = 0; c < columnCount; ++c) {
+    std::string name = in.text();
+    const auto width = in.get<std::int32_t>();
+    const bool integer = in.get<std::uint8_t>() != 0;
+    auto values = in.array<double>();
+    if (width < 1 || values.size() != positions->size() * static_cast<std::size_t>(width))
+      throw CorruptData("column '" + name + "' does not match the point count");
+    columns.push_back(Column::fromValues(std::move(name), width, integer, std::move(values)));
+  }
+  return std::make_shared<const PointCloud>(std::move(positions), std::move(columns));
+}
+
+nlohmann::json summarizeValue(const PointCloud& cloud) {
+  nlohmann::json summary;
+  summary["points"] = cloud.size();
+  const Positions positions = cloud.positions();
+  if (!positions.empty()) {
+    Vec3 low = positions[0], high = positions[0], sum = Vec3::Zero();
+    for (const Vec3& p : positions) {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+      sum += p;
+    }
+    const Vec3 centroid = sum / static_cast<double>(positions.size());
+    Mat3 covariance = Mat3::Zero();
+    for (const Vec3& p : positions) covariance += (p - centroid) * (p - centroid).transpose();
+    covariance /= static_cast<double>(positions.size());
+    const Vec3 eigenvalues = Eigen::SelfAdjointEigenSolver<Mat3>(covariance, Eigen::EigenvaluesOnly)
+                                 .eigenvalues();
+    summary["bbox_min"] = {low.x(), low.y(), low.z()};
+    summary["bbox_max"] = {high.x(), high.y(), high.z()};
+    summary["centroid"] = {centroid.x(), centroid.y(), centroid.z()};
+    summary["covariance_eigenvalues"] = {eigenvalues[0], eigenvalues[1], eigenvalues[2]};
+  }
+  nlohmann::json columns = nlohmann::json::object();
+  for (const auto& column : cloud.columns()) columns[column.name()] = summarizeColumn(column);
+  summary["columns"] = std::move(columns);
+  return summary;
+}
+
+CompareReport compareValues(const PointCloud& expected, const PointCloud& actual,
+                            const CompareTolerance& tolerance) {
+  CompareReport report;
+  if (expected.size() != actual.size()) {
+    report.fail("point count: expected " + std::to_string(expected.size()) + ", got " +
+                std::to_string(actual.size()));
+    return report;
+  }
+  if (expected.columnNames() != actual.columnNames()) {
+    report.fail("columns: expected [" + joinNames(expected.columnNames()) + "], got [" +
+                joinNames(actual.columnNames()) + "]");
+    return report;
+  }
+  const std::vector<std::size_t> match = matchPoints(expected, actual, tolerance);
+  comparePositions(expected.positions(), actual.positions(), match, tolerance, report);
+  for (const auto& column : expected.columns())
+    compareColumn(column, *actual.find(column.name()), match, tolerance, report);
+  return report;
+}
+
+std::size_t byteSizeOf(const PointCloud& cloud) {
+  std::size_t bytes = cloud.size() * sizeof(Vec3);
+  for (const auto& column : cloud.columns()) bytes += column.values().size_bytes();
+  return bytes;
+}
+
+}  // namespace pcflow

@@ -1,0 +1,20 @@
+#include "pcflow/nodes/builtin.hpp"
+
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow {
+
+void registerBuiltinNodes(Registry& registry) {
+  nodes::addInput(registry);
+  nodes::addReadPoints(registry);
+  nodes::addAttachColumns(registry);
+  nodes::addSample(registry);
+  nodes::addAddNoise(registry);
+  nodes::addKnn(registry);
+  nodes::addPcaFrame(registry);
+  nodes::addCompare(registry);
+  nodes::addWritePoints(registry);
+  nodes::addWriteTable(registry);
+}
+
+}  // namespace pcflow

@@ -1,0 +1,31 @@
+// KNN: the k nearest neighbors of every point (exact, ties broken by index).
+#include "pcflow/geometry/kd_tree.hpp"
+
+#include "pcflow/graph/neighbors.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow::nodes {
+
+static NodeSpec knnSpec() {
+  return NodeSpec("KNN", "The k nearest neighbors of every point")
+      .category("neighborhoods")
+      .version(1)
+      .input("points", typeOf<PointCloud>())
+      .output("neighbors", typeOf<Neighbors>(), {.doc = "each point's k neighbors, nearest first (ties by index)"})
+      .param(Param::integer("k").def(16).min(1).max(100000).doc("neighbors per point; must be smaller than the cloud"))
+      .param(Param::boolean("include_self").def(true).doc(
+          "count the point itself as its first neighbor, as CGAL, PCL and Open3D do"));
+}
+
+static void runKnn(NodeContext& context) {
+  const PointCloud& cloud = context.in<PointCloud>("points");
+  KnnOptions options;
+  options.k = context.count("k");
+  options.includeSelf = context.boolean("include_self");
+  context.set("neighbors", knnAll(cloud.positions(), options, context.progress(cloud.size())));
+}
+
+void addKnn(Registry& registry) { registry.add(knnSpec(), runKnn); }
+
+}  // namespace pcflow::nodes

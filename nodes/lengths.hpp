@@ -1,0 +1,19 @@
+// Turning a length parameter ("0.02", "2 spacing", "0.01 diagonal", "auto")
+// into an absolute length for the cloud it applies to.
+#pragma once
+#include <functional>
+#include <string_view>
+
+#include "pcflow/graph/node_context.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+
+namespace pcflow::nodes {
+
+// The absolute value of length parameter `name` for `cloud`. `spacing`
+// multiplies the cloud's mean spacing (geometry/spacing.hpp), `diagonal`
+// its bounding-box diagonal; `auto` calls autoRule. The value used is noted
+// for --explain.
+double resolveLength(NodeContext& context, std::string_view name, const PointCloud& cloud,
+                     const std::function<double()>& autoRule = {});
+
+}  // namespace pcflow::nodes

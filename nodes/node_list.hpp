@@ -1,0 +1,19 @@
+// One registration function per node file (nodes/<name>.cpp), called by
+// registerBuiltinNodes().
+#pragma once
+#include "pcflow/graph/registry.hpp"
+
+namespace pcflow::nodes {
+
+void addInput(Registry& registry);
+void addReadPoints(Registry& registry);
+void addAttachColumns(Registry& registry);
+void addSample(Registry& registry);
+void addAddNoise(Registry& registry);
+void addKnn(Registry& registry);
+void addPcaFrame(Registry& registry);
+void addCompare(Registry& registry);
+void addWritePoints(Registry& registry);
+void addWriteTable(Registry& registry);
+
+}  // namespace pcflow::nodes

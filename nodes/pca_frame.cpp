@@ -1,0 +1,73 @@
+// PCAFrame: weighted PCA of each neighborhood (survey eq. 25–28): unoriented
+// normal, tangent frame, eigenvalues, surface variation, fit status.
+#include "pcflow/geometry/pca_frames.hpp"
+
+#include "pcflow/graph/frames.hpp"
+#include "pcflow/graph/neighbors.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/lengths.hpp"
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow::nodes {
+
+static std::vector<std::string> kernelChoices() {
+  std::vector<std::string> names;
+  for (auto name : kernelNames) names.emplace_back(name);
+  return names;
+}
+
+static NodeSpec pcaFrameSpec() {
+  return NodeSpec("PCAFrame", "Weighted PCA of each neighborhood: normal, tangents, eigenvalues (survey eq. 25-28)")
+      .category("frames")
+      .version(1)
+      .input("points", typeOf<PointCloud>())
+      .input("neighbors", typeOf<Neighbors>())
+      .output("points", typeOf<PointCloud>(),
+              {.adds = {"normal", "surface_variation", "frame_status"},
+               .doc = "unoriented unit normal (zero where undefined), λ0/(λ0+λ1+λ2), status 0 stable / 1 unstable / 2 undefined"})
+      .output("frames", typeOf<Frames>(), {.doc = "centroid, normal, tangents and eigenvalues per point"})
+      .param(Param::choice("kernel", kernelChoices()).def("constant").doc("weight of a neighbor at distance d: Ω(d / radius)"))
+      .param(Param::length("radius").def("auto").above(0).allowAuto("each neighborhood's farthest neighbor").doc(
+          "kernel support radius"))
+      .doc("Fit status: undefined with fewer than 3 weighted neighbors or a degenerate (collinear) spread, "
+           "unstable with fewer than 6. Frames are centred at the query point, so clouds far from the origin "
+           "give the same normals as centred ones.");
+}
+
+static void runPcaFrame(NodeContext& context) {
+  const PointCloud& cloud = context.in<PointCloud>("points");
+  const Neighbors& neighbors = context.in<Neighbors>("neighbors");
+  if (neighbors.size() != cloud.size())
+    throw std::runtime_error("the neighbor lists are for " + std::to_string(neighbors.size()) +
+                             " points; the cloud has " + std::to_string(cloud.size()));
+  PcaFrameOptions options;
+  options.kernel = parseKernel(context.text("kernel"));
+  // auto: radius 0, which pcaFrames reads as each neighborhood's farthest neighbor
+  if (context.length("radius").unit != LengthUnit::automatic) options.radius = resolveLength(context, "radius", cloud);
+  PcaFrames fitted = pcaFrames(cloud.positions(), neighbors, options, context.progress(cloud.size()));
+
+  std::vector<double> status(fitted.size());
+  std::size_t undefined = 0;
+  for (std::size_t i = 0; i < fitted.size(); ++i) {
+    status[i] = static_cast<double>(fitted.status[i]);
+    undefined += fitted.status[i] == FitStatus::undefined;
+  }
+  if (undefined) context.warn(std::to_string(undefined) + " of " + std::to_string(fitted.size()) +
+                              " frames are undefined (too few or collinear neighbors); their normal is zero");
+  context.set("points", cloud.with(Column::vectors("normal", fitted.normal))
+                            .with(Column::scalars("surface_variation", std::move(fitted.surfaceVariation)))
+                            .with(Column::scalars("frame_status", std::move(status), true)));
+  Frames frames;
+  frames.centroid = std::move(fitted.centroid);
+  frames.normal = std::move(fitted.normal);
+  frames.tangent = std::move(fitted.tangent);
+  frames.bitangent = std::move(fitted.bitangent);
+  frames.eigenvalues = std::move(fitted.eigenvalues);
+  frames.status.reserve(fitted.status.size());
+  for (FitStatus s : fitted.status) frames.status.push_back(static_cast<std::uint8_t>(s));
+  context.set("frames", std::move(frames));
+}
+
+void addPcaFrame(Registry& registry) { registry.add(pcaFrameSpec(), runPcaFrame); }
+
+}  // namespace pcflow::nodes

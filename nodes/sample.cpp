@@ -1,0 +1,63 @@
+// Sample: analytic shapes sampled uniformly by area, with exact ground truth.
+#include "pcflow/geometry/shapes.hpp"
+
+#include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow::nodes {
+
+static std::vector<std::string> shapeChoices() {
+  std::vector<std::string> names;
+  for (auto name : shapeNames()) names.emplace_back(name);
+  return names;
+}
+
+static NodeSpec sampleSpec() {
+  const SampleOptions defaults;
+  return NodeSpec("Sample", "Points sampled uniformly by area on an analytic shape, with exact ground truth")
+      .category("sources")
+      .version(1)
+      .output("points", typeOf<PointCloud>(),
+              {.adds = {"normal", "kmin", "kmax", "mean_curvature", "gauss_curvature", "dmin", "dmax"},
+               .doc = "positions with their exact normal, principal curvatures and directions"})
+      .param(Param::choice("shape", shapeChoices()).def("sphere").doc(
+          "sphere, torus (axis z), ellipsoid, or a height field on [-1,1]^2: plane z = 0, wave1 z = 0.2 cos 5x, "
+          "wave2 z = 0.2 cos 5x cos 5y, sharp z = -exp(-(x-0.1)^2/0.01) - exp(-(x+0.1)^2/0.01)"))
+      .param(Param::integer("n").def(10000).min(1).max(1e9).doc("number of points"))
+      .param(Param::integer("seed").def(0).min(0).doc("random seed: the same seed gives the same points"))
+      .param(Param::real("radius").def(defaults.radius).above(0).doc("sphere radius"))
+      .param(Param::real("major_radius").def(defaults.majorRadius).above(0).doc("torus: radius of the ring"))
+      .param(Param::real("minor_radius").def(defaults.minorRadius).above(0).doc("torus: radius of the tube"))
+      .param(Param::reals("semi_axes").size(3).above(0)
+                 .def(std::vector<double>{defaults.semiAxes.x(), defaults.semiAxes.y(), defaults.semiAxes.z()})
+                 .doc("ellipsoid semi-axes a, b, c along x, y, z"))
+      .doc("Closed shapes have outward normals, height fields the normal pointing to +z. Curvature is "
+           "positive where the surface bends away from the normal (a sphere of radius R: kmin = kmax = 1/R); "
+           "kmin <= kmax, mean_curvature = (kmin + kmax)/2, gauss_curvature = kmin kmax.");
+}
+
+static void runSample(NodeContext& context) {
+  SampleOptions options;
+  options.shape = parseShape(context.text("shape"));
+  options.count = context.count("n");
+  options.seed = static_cast<std::uint64_t>(context.integer("seed"));
+  options.radius = context.real("radius");
+  options.majorRadius = context.real("major_radius");
+  options.minorRadius = context.real("minor_radius");
+  const auto& axes = context.reals("semi_axes");
+  options.semiAxes = Vec3(axes[0], axes[1], axes[2]);
+  SampledShape shape = sampleShape(options, context.progress(options.count));
+  PointCloud cloud(std::move(shape.positions));
+  cloud = cloud.with(Column::vectors("normal", std::move(shape.normal)))
+              .with(Column::vectors("dmin", std::move(shape.dmin)))
+              .with(Column::vectors("dmax", std::move(shape.dmax)))
+              .with(Column::scalars("kmin", std::move(shape.kmin)))
+              .with(Column::scalars("kmax", std::move(shape.kmax)))
+              .with(Column::scalars("mean_curvature", std::move(shape.meanCurvature)))
+              .with(Column::scalars("gauss_curvature", std::move(shape.gaussCurvature)));
+  context.set("points", std::move(cloud));
+}
+
+void addSample(Registry& registry) { registry.add(sampleSpec(), runSample); }
+
+}  // namespace pcflow::nodes

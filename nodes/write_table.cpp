@@ -1,0 +1,38 @@
+// WriteTable: a Table as Markdown, CSV or JSON.
+#include <algorithm>
+
+#include "pcflow/geometry/io/atomic_file.hpp"
+#include "pcflow/graph/table.hpp"
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow::nodes {
+
+static NodeSpec writeTableSpec() {
+  return NodeSpec("WriteTable", "Write a table as Markdown, CSV or JSON")
+      .category("sinks")
+      .version(1)
+      .input("table", typeOf<Table>())
+      .param(Param::outputPath("path").doc("the file to write; its folder must exist"))
+      .param(Param::choice("format", {"auto", "markdown", "csv", "json"}).def("auto").doc(
+          "auto: from the extension (.csv, .json, otherwise markdown)"));
+}
+
+static void runWriteTable(NodeContext& context) {
+  const Table& table = context.in<Table>("table");
+  const std::filesystem::path path = context.text("path");
+  std::string format = context.text("format");
+  if (format == "auto") {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    format = extension == ".csv" ? "csv" : extension == ".json" ? "json" : "markdown";
+  }
+  context.throwIfCancelled();
+  AtomicFile file(path);
+  file.stream() << formatTable(table, parseTableFormat(format));
+  file.commit();
+  context.wrote(path);
+}
+
+void addWriteTable(Registry& registry) { registry.add(writeTableSpec(), runWriteTable); }
+
+}  // namespace pcflow::nodes

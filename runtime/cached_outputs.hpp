@@ -1,0 +1,30 @@
+// What a cache holds for one node key: the node's output values with their
+// digests, and for sinks the files they wrote.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pcflow/graph/value.hpp"
+
+namespace pcflow {
+
+struct WrittenFile {
+  std::filesystem::path path;  // absolute
+  std::uintmax_t size = 0;
+  Digest digest;
+};
+
+struct CachedOutputs {
+  std::map<std::string, Value, std::less<>> values;
+  std::map<std::string, Digest, std::less<>> digests;
+  std::vector<WrittenFile> files;
+  std::string nodeType;  // for `pcflow cache ls`
+  std::string nodeId;
+
+  std::size_t byteSize() const;
+};
+
+}  // namespace pcflow

@@ -1,0 +1,67 @@
+// The on-disk content store: one file per node key holding the node's
+// outputs, under a folder namespaced by the cache format version and the
+// build fingerprint. Writes are atomic (temp file + rename); every payload
+// carries a checksum, and an entry that cannot be read back in full is a
+// miss that gets replaced — never a crash.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pcflow/graph/registry.hpp"
+#include "pcflow/runtime/cached_outputs.hpp"
+
+namespace pcflow {
+
+// $XDG_CACHE_HOME/pcflow, else ~/.cache/pcflow.
+std::filesystem::path defaultCacheDir();
+
+class DiskCache {
+ public:
+  explicit DiskCache(std::filesystem::path root);
+
+  const std::filesystem::path& root() const { return root_; }
+  // root/v1-<build fingerprint>: the only folder this build reads or writes.
+  const std::filesystem::path& namespaceDir() const { return namespace_; }
+
+  // The entry for `key`, or nullopt. `problem` says why an entry that
+  // existed was not usable (it is removed).
+  std::optional<CachedOutputs> load(const Digest& key, const Registry& types, std::string* problem = nullptr) const;
+  void store(const Digest& key, const CachedOutputs& outputs) const;
+  std::filesystem::path entryPath(const Digest& key) const;
+
+  struct Entry {
+    std::string key;
+    std::string nodeType;
+    std::string nodeId;
+    std::uintmax_t bytes = 0;
+    std::filesystem::file_time_type lastUsed;
+    std::filesystem::path path;
+  };
+  std::vector<Entry> entries() const;  // of this build's namespace, most recently used first
+
+  struct Stats {
+    std::size_t entries = 0;
+    std::uintmax_t bytes = 0;
+    std::size_t staleNamespaces = 0;  // written by other builds: never read, removed by gc
+    std::uintmax_t staleBytes = 0;
+  };
+  Stats stats() const;
+
+  struct GcResult {
+    std::size_t removedEntries = 0;
+    std::uintmax_t freedBytes = 0;
+  };
+  // Removes other builds' namespaces, leftover temp files, entries unused for
+  // longer than maxAge, then the least recently used until at most maxBytes remain.
+  GcResult gc(std::optional<std::uintmax_t> maxBytes, std::optional<std::chrono::seconds> maxAge) const;
+  // Removes every pcflow cache folder under root.
+  GcResult clear() const;
+
+ private:
+  std::filesystem::path root_;
+  std::filesystem::path namespace_;
+};
+
+}  // namespace pcflow

@@ -1,0 +1,35 @@
+#include "pcflow/runtime/node_key.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace pcflow {
+
+std::string canonicalParams(const PipelineNode& node, FileDigests& files) {
+  nlohmann::json params = nlohmann::json::object();  // keys sorted: canonical
+  for (const auto& param : node.spec().params()) {
+    auto value = node.params.find(param.name());
+    if (value == node.params.end()) continue;
+    if (param.kind() == ParamKind::inputPath) {
+      const auto digest = files.of(std::get<std::string>(value->second));
+      params[param.name()] = {{"content", digest ? digest->hex() : "missing"}};
+    } else {
+      params[param.name()] = param.toJson(value->second);
+    }
+  }
+  return params.dump();
+}
+
+Digest nodeKey(const PipelineNode& node, const InputDigests& inputs, FileDigests& files) {
+  Hasher hasher;
+  hasher.text("pcflow node key 1")
+      .text(node.spec().type())
+      .u64(static_cast<std::uint64_t>(node.spec().implementationVersion()))
+      .text(canonicalParams(node, files));
+  for (const auto& [port, digests] : inputs) {
+    hasher.text(port).u64(digests.size());
+    for (const auto& digest : digests) hasher.digest(digest);
+  }
+  return hasher.finish();
+}
+
+}  // namespace pcflow

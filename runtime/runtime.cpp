@@ -1,0 +1,337 @@
+#include "pcflow/runtime/runtime.hpp"
+
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
+#include <chrono>
+#include <mutex>
+
+#include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/runtime/disk_cache.hpp"
+#include "pcflow/runtime/file_digests.hpp"
+#include "pcflow/runtime/node_key.hpp"
+
+namespace pcflow {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+const NodeRecord& RunResult::record(std::string_view node) const {
+  for (const auto& record : records_)
+    if (record.id == node) return record;
+  throw std::out_of_range("the run has no node '" + std::string(node) + "'");
+}
+
+bool RunResult::hasOutput(std::string_view node, std::string_view port) const {
+  auto found = outputs_.find(node);
+  return found != outputs_.end() && found->second.count(port);
+}
+
+const Value& RunResult::output(std::string_view node, std::string_view port) const {
+  auto found = outputs_.find(node);
+  if (found == outputs_.end() || found->second.empty())
+    throw std::out_of_range("the run kept no output of node '" + std::string(node) + "'");
+  if (port.empty()) {
+    if (found->second.size() != 1)
+      throw std::out_of_range("node '" + std::string(node) + "' has several outputs; name the port");
+    return found->second.begin()->second;
+  }
+  auto value = found->second.find(port);
+  if (value == found->second.end())
+    throw std::out_of_range("the run kept no output '" + std::string(port) + "' of node '" + std::string(node) + "'");
+  return value->second;
+}
+
+struct Runtime::Run {
+  struct State {
+    const PipelineNode* node = nullptr;
+    std::vector<std::size_t> producers, consumers;
+    std::atomic<int> pendingProducers{0};
+    std::atomic<int> pendingConsumers{0};
+    std::shared_ptr<const CachedOutputs> outputs;
+    NodeRecord record;
+    std::mutex mutex;  // record.warnings
+  };
+
+  // A running node's side of NodeContext: throttled progress, cancellation, warnings.
+  class Hooks final : public NodeHooks {
+   public:
+    Hooks(Run& run, State& state) : run_(run), state_(state), start_(Clock::now()) {}
+    void progress(double fraction) override {
+      if (!run_.options.progress) return;
+      const auto now = Clock::now();
+      const auto nowNs = std::chrono::duration_cast<std::chrono::nanoseconds>(now - start_).count();
+      auto last = lastReportNs_.load(std::memory_order_relaxed);
+      if (nowNs - last < 100'000'000 || !lastReportNs_.compare_exchange_strong(last, nowNs)) return;
+      const double elapsed = static_cast<double>(nowNs) * 1e-9;
+      const double eta = fraction > 0.01 ? elapsed * (1 - fraction) / fraction : -1;
+      run_.options.progress->nodeProgress(state_.node->id, std::min(fraction, 1.0), eta);
+    }
+    bool cancelled() const override { return run_.shouldStop(); }
+    void warn(const std::string& message) override {
+      {
+        std::lock_guard lock(state_.mutex);
+        state_.record.warnings.push_back(message);
+      }
+      if (run_.options.progress) run_.options.progress->warning(state_.node->id, message);
+    }
+
+   private:
+    Run& run_;
+    State& state_;
+    Clock::time_point start_;
+    std::atomic<std::int64_t> lastReportNs_{-1'000'000'000};
+  };
+
+  Run(Runtime& owner, const Pipeline& pipelineToRun, const RunOptions& runOptions)
+      : runtime(owner), pipeline(pipelineToRun), options(runOptions),
+        files(owner.options_.cacheDir.empty() || !runOptions.useCache
+                  ? std::filesystem::path()
+                  : DiskCache(owner.options_.cacheDir).namespaceDir() / "file-digests.txt"),
+        states(pipelineToRun.nodes.size()) {
+    if (!owner.options_.cacheDir.empty() && runOptions.useCache) disk.emplace(owner.options_.cacheDir);
+    std::map<std::string, std::size_t, std::less<>> index;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      index[pipeline.nodes[i].id] = i;
+      states[i].node = &pipeline.nodes[i];
+      states[i].record.id = pipeline.nodes[i].id;
+      states[i].record.type = pipeline.nodes[i].spec().type();
+    }
+    for (std::size_t i = 0; i < states.size(); ++i)
+      for (const auto& [port, wires] : pipeline.nodes[i].inputs)
+        for (const auto& wire : wires) {
+          const std::size_t producer = index.at(wire.node);
+          auto& producers = states[i].producers;
+          if (std::find(producers.begin(), producers.end(), producer) != producers.end()) continue;
+          producers.push_back(producer);
+          states[producer].consumers.push_back(i);
+        }
+    for (auto& state : states) {
+      state.pendingProducers = static_cast<int>(state.producers.size());
+      state.pendingConsumers = static_cast<int>(state.consumers.size());
+    }
+  }
+
+  bool shouldStop() const { return runtime.cancelRequested_.load() || failed.load(); }
+
+  void start(std::size_t i) {
+    group.run([this, i] { execute(i); });
+  }
+
+  void execute(std::size_t i) {
+    State& state = states[i];
+    NodeRecord& record = state.record;
+    const bool producersOk = std::all_of(state.producers.begin(), state.producers.end(),
+                                         [&](std::size_t p) { return states[p].outputs != nullptr; });
+    if (runtime.cancelRequested_.load()) {
+      record.outcome = NodeOutcome::cancelled;
+    } else if (failed.load() || !producersOk) {
+      record.outcome = NodeOutcome::notRun;
+    } else {
+      try {
+        evaluate(state);
+      } catch (const Cancelled&) {
+        record.outcome = NodeOutcome::cancelled;
+      } catch (const std::exception& e) {
+        fail(state, e.what());
+      }
+    }
+    if (options.progress && record.outcome != NodeOutcome::notRun) options.progress->nodeFinished(record);
+    for (std::size_t producer : state.producers) release(producer);
+    for (std::size_t consumer : state.consumers)
+      if (--states[consumer].pendingProducers == 0) start(consumer);
+  }
+
+  void fail(State& state, const std::string& message) {
+    state.record.outcome = NodeOutcome::failed;
+    state.record.error = "node '" + state.node->id + "' (" + state.node->spec().type() + "): " + message;
+    state.outputs.reset();
+    std::lock_guard lock(errorMutex);
+    if (firstError.empty()) firstError = state.record.error;
+    failed = true;
+  }
+
+  // Drops a producer's outputs once its last consumer is done, unless kept.
+  void release(std::size_t producer) {
+    State& state = states[producer];
+    if (--state.pendingConsumers > 0 || !options.keep || !state.outputs) return;
+    bool keepAny = false;
+    for (const auto& [port, value] : state.outputs->values) keepAny = keepAny || options.keep(state.node->id, port, value);
+    if (!keepAny) state.outputs.reset();
+  }
+
+  // A cached sink counts only while the files it wrote are still there, unchanged.
+  bool filesIntact(const CachedOutputs& outputs) {
+    for (const auto& file : outputs.files) {
+      const auto digest = files.of(file.path);
+      if (!digest || *digest != file.digest) return false;
+    }
+    return true;
+  }
+
+  void evaluate(State& state) {
+    const PipelineNode& node = *state.node;
+    const NodeSpec& spec = node.spec();
+    NodeRecord& record = state.record;
+    const auto started = Clock::now();
+
+    if (auto bound = options.bindings.find(node.id); bound != options.bindings.end()) {
+      if (spec.outputs().size() != 1 || bound->second.typeName() != spec.outputs().front().type->name())
+        throw std::invalid_argument("the bound value is a " + std::string(bound->second.typeName()) +
+                                    "; this node's output is a " +
+                                    (spec.outputs().empty() ? "nothing" : spec.outputs().front().typeName()));
+      auto outputs = std::make_shared<CachedOutputs>();
+      const std::string& port = spec.outputs().front().name;
+      outputs->values[port] = bound->second;
+      outputs->digests[port] = bound->second.digest();
+      record.key = outputs->digests[port];
+      record.outcome = NodeOutcome::bound;
+      record.bytes = outputs->byteSize();
+      state.outputs = std::move(outputs);
+      return;
+    }
+    if (spec.isSink() && !options.runSinks) {
+      record.outcome = NodeOutcome::notRun;
+      state.outputs = std::make_shared<CachedOutputs>();
+      return;
+    }
+
+    InputDigests inputDigests;
+    std::map<std::string, std::vector<Value>, std::less<>> inputValues;
+    for (const auto& [port, wires] : node.inputs)
+      for (const auto& wire : wires) {
+        const CachedOutputs& from = *states[indexOf(wire.node)].outputs;
+        inputDigests[port].push_back(from.digests.at(wire.port));
+        inputValues[port].push_back(from.values.at(wire.port));
+      }
+    record.key = nodeKey(node, inputDigests, files);
+    const bool cacheable = options.useCache && spec.deterministic();
+
+    if (cacheable) {
+      if (auto hit = runtime.memory_.find(record.key); hit && filesIntact(*hit)) {
+        record.outcome = NodeOutcome::memoryHit;
+        finish(state, std::move(hit), started);
+        return;
+      }
+      if (disk) {
+        std::string problem;
+        if (auto loaded = disk->load(record.key, runtime.registry_, &problem); loaded && filesIntact(*loaded)) {
+          auto hit = std::make_shared<const CachedOutputs>(std::move(*loaded));
+          runtime.memory_.insert(record.key, hit);
+          record.outcome = NodeOutcome::diskHit;
+          finish(state, std::move(hit), started);
+          return;
+        }
+        if (!problem.empty()) record.warnings.push_back(problem);
+      }
+    }
+
+    if (options.progress) options.progress->nodeStarted(node.id, spec.type());
+    Hooks hooks(*this, state);
+    NodeContext context(node.id, spec, node.params, std::move(inputValues), hooks);
+    tbb::this_task_arena::isolate([&] { node.type->run(context); });
+    if (shouldStop() && runtime.cancelRequested_.load()) throw Cancelled();
+
+    auto outputs = std::make_shared<CachedOutputs>();
+    outputs->nodeType = spec.type();
+    outputs->nodeId = node.id;
+    outputs->values = context.takeOutputs();
+    for (const auto& port : spec.outputs()) {
+      auto value = outputs->values.find(port.name);
+      if (value == outputs->values.end()) throw std::logic_error("the node did not set its output '" + port.name + "'");
+      if (value->second.is<PointCloud>())
+        for (const auto& column : port.options.adds)
+          if (!value->second.as<PointCloud>().has(column))
+            throw std::logic_error("output '" + port.name + "' lacks the column '" + column + "' it promises");
+      outputs->digests[port.name] = value->second.digest();
+    }
+    for (const auto& path : context.filesWritten()) {
+      const auto digest = files.of(path);
+      if (!digest) throw std::runtime_error("the written file '" + path.string() + "' cannot be read back");
+      outputs->files.push_back({std::filesystem::absolute(path), std::filesystem::file_size(path), *digest});
+    }
+    record.notes = context.notes();
+    record.outcome = cacheable ? NodeOutcome::computed : NodeOutcome::uncached;
+    if (cacheable) {
+      runtime.memory_.insert(record.key, outputs);
+      if (disk) {
+        try {
+          disk->store(record.key, *outputs);
+        } catch (const std::exception& e) {
+          hooks.warn(std::string("could not store the result in the disk cache: ") + e.what());
+        }
+      }
+    }
+    finish(state, std::move(outputs), started);
+  }
+
+  void finish(State& state, std::shared_ptr<const CachedOutputs> outputs, Clock::time_point started) {
+    state.record.seconds = secondsSince(started);
+    state.record.bytes = outputs->byteSize();
+    state.outputs = std::move(outputs);
+  }
+
+  std::size_t indexOf(const std::string& id) const {
+    for (std::size_t i = 0; i < states.size(); ++i)
+      if (states[i].node->id == id) return i;
+    throw std::out_of_range(id);
+  }
+
+  Runtime& runtime;
+  const Pipeline& pipeline;
+  const RunOptions& options;
+  std::optional<DiskCache> disk;
+  FileDigests files;
+  std::vector<State> states;
+  tbb::task_group group;
+  std::atomic<bool> failed{false};
+  std::mutex errorMutex;
+  std::string firstError;
+};
+
+Runtime::Runtime(const Registry& registry, RuntimeOptions options)
+    : registry_(registry), options_(std::move(options)), memory_(options_.memoryBudgetBytes) {}
+
+Runtime::~Runtime() = default;
+
+RunResult Runtime::run(const Pipeline& pipeline, const RunOptions& options) {
+  cancelRequested_ = false;
+  for (const auto& [id, value] : options.bindings)
+    if (!pipeline.find(id)) throw std::invalid_argument("a value is bound to unknown node '" + id + "'");
+  Run run(*this, pipeline, options);
+  if (options.progress) options.progress->runStarted(pipeline.nodes.size());
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    for (std::size_t i = 0; i < run.states.size(); ++i)
+      if (run.states[i].producers.empty()) run.start(i);
+    run.group.wait();
+  });
+  try {
+    run.files.save();
+  } catch (const std::exception&) {
+    // the stat cache is an optimisation: losing it costs a rehash next time
+  }
+
+  RunResult result;
+  result.cancelled_ = cancelRequested_.load();
+  result.ok_ = !run.failed.load() && !result.cancelled_;
+  result.error_ = run.firstError;
+  for (auto& state : run.states) {
+    result.records_.push_back(state.record);
+    if (!state.outputs) continue;
+    for (const auto& [port, value] : state.outputs->values)
+      if (!options.keep || options.keep(state.node->id, port, value)) result.outputs_[state.node->id][port] = value;
+  }
+  if (options.progress) options.progress->runFinished(result.ok_);
+  return result;
+}
+
+}  // namespace pcflow
