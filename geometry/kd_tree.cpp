@@ -170,6 +170,10 @@ struct KdTree::Impl {
     if (cloud.size() >= static_cast<std::size_t>(noIndex))
       throw std::length_error("KdTree: " + std::to_string(cloud.size()) +
                               " points exceed the 32-bit index range");
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (!cloud[i].allFinite())
+        throw std::invalid_argument("KdTree: point " + std::to_string(i) +
+                                    " has a non-finite coordinate; remove such points first");
     adaptor.data = cloud.data();
     adaptor.count = cloud.size();
     tree = std::make_unique<NanoflannTree>(

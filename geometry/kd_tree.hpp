@@ -32,6 +32,7 @@ struct KnnOptions {
 };
 
 // The k nearest neighbors of every point, in parallel. Progress counts points.
+// std::invalid_argument for a non-finite point, as KdTree.
 NeighborLists knnAll(Positions points, const KnnOptions& options, const ProgressFn& progress = {});
 
 // Every point within `radius` (squared distance <= radius^2) of every point,
@@ -52,8 +53,9 @@ class KdTree {
   static constexpr std::size_t defaultLeafSize = 16;
 
   // Builds the tree. `points` is borrowed: it must outlive the tree and not
-  // change. At most 2^32 - 2 points (Index is 32 bits, noIndex is reserved);
-  // std::length_error beyond.
+  // change. std::invalid_argument if a coordinate is NaN or infinite (such a
+  // point has no neighbors to speak of); at most 2^32 - 2 points (Index is
+  // 32 bits, noIndex is reserved), std::length_error beyond.
   explicit KdTree(Positions points, std::size_t leafSize = defaultLeafSize);
   ~KdTree();
   KdTree(KdTree&&) noexcept;

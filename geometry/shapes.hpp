@@ -5,16 +5,17 @@
 //
 //   SampledShape torus = sampleShape({.shape = Shape::torus, .count = 50000, .seed = 1});
 //
-// Shapes, all centred at the origin:
-//   sphere     |x|^2 = R^2                                      radius
-//   torus      (sqrt(x^2 + y^2) - R)^2 + z^2 = r^2, axis z      majorRadius R, minorRadius r
-//   ellipsoid  x^2/a^2 + y^2/b^2 + z^2/c^2 = 1                   semiAxes (a, b, c)
-//   plane      z = 0                                   height fields on (x, y) in [-w, w]^2
-//   wave1      z = A cos(ω x)                                   (halfWidth w)
-//   wave2      z = A cos(ω x) cos(ω y)                          waveAmplitude A, waveFrequency ω
-//   sharp      z = -exp(-(x - c)^2 / s^2) - exp(-(x + c)^2 / s^2)   sharpCenter c, sharpWidth s
-// With the defaults the torus spans [-1.35, 1.35] in x and y, sharp dips to
-// z = -1 - e^-4 ≈ -1.018; all others lie in [-1, 1]^3.
+// Shapes, all centred at the origin (parameters in SampleOptions):
+//   sphere     |x|^2 = R^2                                   radius R
+//   torus      (sqrt(x^2 + y^2) - R)^2 + z^2 = r^2, axis z   majorRadius R, minorRadius r
+//   ellipsoid  x^2/a^2 + y^2/b^2 + z^2/c^2 = 1                semiAxes (a, b, c)
+// and height fields z = f(x, y) over (x, y) in [-w, w]^2 (halfWidth w):
+//   plane      f = 0
+//   wave1      f = A cos(ω x)                                waveAmplitude A, waveFrequency ω
+//   wave2      f = A cos(ω x) cos(ω y)                       waveAmplitude A, waveFrequency ω
+//   sharp      f = -exp(-(x - c)^2 / s^2) - exp(-(x + c)^2 / s^2)   sharpCenter c, sharpWidth s
+// With the defaults the torus spans [-1.35, 1.35] in x and y and sharp dips
+// to z ≈ -1.02 near x = ±0.1; all others lie in [-1, 1]^3.
 //
 // Conventions (those of implicit_curvature.hpp): closed shapes have outward
 // normals, height fields the normal with n_z > 0; curvature is positive

@@ -1,9 +1,11 @@
 // The YAML loader and validator (DESIGN.md, "Pipelines"): every rule is
 // checked before anything runs, and every error found is reported at once.
+#include <unistd.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <regex>
@@ -46,6 +48,7 @@ class Loader {
   std::optional<ParamText> toParamText(const YAML::Node& value, const SourceLocation& where, const std::string& what);
   void parseParam(const Param& param, const YAML::Node& written, SourceLocation where, const Pipeline& pipeline,
                   PipelineNode& node);
+  void checkPath(const Param& param, const std::string& path, const SourceLocation& where, const std::string& what);
   void loadWires(const YAML::Node& in, PipelineNode& node);
   void resolveWires(Pipeline& pipeline);
   void order(Pipeline& pipeline);
@@ -309,7 +312,37 @@ void Loader::parseParam(const Param& param, const YAML::Node& written, SourceLoc
     node.params[param.name()] = param.parse(*text);
   } catch (const ParamError& e) {
     error(std::move(where), what + ": " + e.what(), e.hint());
+    return;
   }
+  if (param.kind() == ParamKind::inputPath || param.kind() == ParamKind::outputPath)
+    checkPath(param, std::get<std::string>(node.params[param.name()]), where, what);
+}
+
+// Files are checked before anything runs: an input must be readable, an
+// output's folder (or its nearest existing parent, created at write time)
+// writable — not discovered after an hour of work.
+void Loader::checkPath(const Param& param, const std::string& path, const SourceLocation& where,
+                       const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code code;
+  if (param.kind() == ParamKind::inputPath) {
+    if (!fs::exists(path, code))
+      error(where, what + ": input file '" + path + "' does not exist",
+            "relative paths start from the working directory, " + fs::current_path(code).string());
+    else if (fs::is_directory(path, code))
+      error(where, what + ": '" + path + "' is a folder, not a file");
+    else if (::access(path.c_str(), R_OK) != 0)
+      error(where, what + ": input file '" + path + "' is not readable");
+    return;
+  }
+  if (fs::is_directory(path, code)) {
+    error(where, what + ": output '" + path + "' is a folder", "name a file inside it");
+    return;
+  }
+  fs::path folder = fs::absolute(path, code).parent_path();
+  while (!folder.empty() && !fs::exists(folder, code) && folder != folder.parent_path()) folder = folder.parent_path();
+  if (!fs::is_directory(folder, code) || ::access(folder.c_str(), W_OK) != 0)
+    error(where, what + ": cannot write '" + path + "': '" + folder.string() + "' is not a writable folder");
 }
 
 void Loader::loadWires(const YAML::Node& in, PipelineNode& node) {
@@ -509,7 +542,10 @@ void Loader::order(Pipeline& pipeline) {
         std::string cycle;
         for (std::size_t k = static_cast<std::size_t>(seenAt[next]); k < path.size(); ++k)
           cycle = pipeline.nodes[path[k]].id + (cycle.empty() ? "" : " -> ") + cycle;
-        cycle += " -> " + pipeline.nodes[next].id;
+        // `cycle` now runs in data-flow order from path.back() to `next`, and
+        // `next` feeds path.back(): start it at `next` so it closes on itself
+        // ("a -> b -> a"; appending `next` gave "b -> a -> a").
+        cycle = pipeline.nodes[next].id + " -> " + cycle;
         error(pipeline.nodes[next].where, "the pipeline has a cycle: " + cycle,
               "a node cannot depend on its own output");
         break;

@@ -21,6 +21,11 @@ Mesh Mesh::fromArrays(const std::vector<Vec3>& vertices, const std::vector<std::
   for (const auto& triangle : triangles) {
     for (Index corner : triangle)
       if (corner >= vertices.size()) throw std::invalid_argument("triangle refers to a missing vertex");
+    // OpenMesh's add_face asserts (aborts the process) on a repeated corner,
+    // so a corrupt cache entry or a bad caller must be stopped here.
+    if (triangle[0] == triangle[1] || triangle[1] == triangle[2] || triangle[0] == triangle[2])
+      throw std::invalid_argument("triangle (" + std::to_string(triangle[0]) + ", " + std::to_string(triangle[1]) +
+                                  ", " + std::to_string(triangle[2]) + ") repeats a vertex");
     const auto face = mesh.add_face(handles[triangle[0]], handles[triangle[1]], handles[triangle[2]]);
     if (!face.is_valid())
       throw std::invalid_argument("triangle (" + std::to_string(triangle[0]) + ", " + std::to_string(triangle[1]) +

@@ -32,10 +32,13 @@ std::shared_ptr<const void> deserializeValue(TypeTag<Neighbors>, ByteReader& in)
   neighbors->indices = in.array<Index>();
   neighbors->sqDistances = in.array<double>();
   const auto& offsets = neighbors->offsets;
-  const bool consistent = !offsets.empty() && offsets.front() == 0 &&
-                          std::is_sorted(offsets.begin(), offsets.end()) &&
-                          offsets.back() == neighbors->indices.size() &&
-                          neighbors->indices.size() == neighbors->sqDistances.size();
+  // Default-constructed lists (no offsets at all) serialize too, so they
+  // must read back rather than count as corrupt.
+  const bool empty = offsets.empty() && neighbors->indices.empty() && neighbors->sqDistances.empty();
+  const bool consistent = empty || (!offsets.empty() && offsets.front() == 0 &&
+                                    std::is_sorted(offsets.begin(), offsets.end()) &&
+                                    offsets.back() == neighbors->indices.size() &&
+                                    neighbors->indices.size() == neighbors->sqDistances.size());
   if (!consistent) throw CorruptData("neighbor lists are inconsistent");
   const std::size_t points = neighbors->size();
   for (Index index : neighbors->indices)

@@ -255,7 +255,9 @@ ParamValue Param::parse(const ParamText& written) const {
       std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
       if (lower == "true" || lower == "yes" || lower == "on") return true;
       if (lower == "false" || lower == "no" || lower == "off") return false;
-      throw ParamError("expected true or false, got '" + written.scalar + "'");
+      // a hint like every other kind's (diagnostics promise one per error)
+      throw ParamError("expected true or false, got '" + written.scalar + "'",
+                       "'" + name_ + "' is " + typeDescription());
     }
     case ParamKind::choice: {
       if (std::find(choices_.begin(), choices_.end(), text) != choices_.end()) return text;
@@ -264,7 +266,8 @@ ParamValue Param::parse(const ParamText& written) const {
     case ParamKind::text: return text;
     case ParamKind::inputPath:
     case ParamKind::outputPath:
-      if (text.empty()) throw ParamError("the path is empty");
+      // a hint like every other kind's (diagnostics promise one per error)
+      if (text.empty()) throw ParamError("the path is empty", "'" + name_ + "' is " + typeDescription());
       return text;
     case ParamKind::length: {
       if (text == "auto") {

@@ -65,7 +65,7 @@ class Pipeline {
 
 struct LoadOptions {
   // "name=value" (a pipeline parameter) or "node.param=value"; the value is YAML.
-  std::vector<std::string> overrides;
+  std::vector<std::string> overrides{};
   // The name errors use for a pipeline loaded from text.
   std::string displayName = "<string>";
 };

@@ -14,6 +14,19 @@ std::string scalar(const std::string& text) {
   return out.c_str();
 }
 
+// A YAML value as it must be written inside { } or [ ]. The loader keeps
+// values as block-context YAML, where `${k}` and `a, b` are plain scalars;
+// pasted into a flow mapping they break the file (`{ n: ${k} }` does not
+// parse). The emitter quotes by flow rules only inside a flow collection, so
+// the value is emitted as the one item of a flow sequence, brackets dropped.
+std::string flowValue(const YAML::Node& value) {
+  YAML::Emitter out;
+  out << YAML::Flow << YAML::BeginSeq << value << YAML::EndSeq;
+  const std::string text = out.c_str();
+  return text.substr(1, text.size() - 2);
+}
+std::string flowValue(const std::string& yamlText) { return flowValue(YAML::Load(yamlText)); }
+
 // Comments by the anchor they precede: the first parameter or node whose
 // line comes after them (-1: after everything).
 struct CommentPlacement {
@@ -73,10 +86,10 @@ std::string formatPipeline(const Pipeline& pipeline) {
       out << "  " << param.name << ": {";
       std::string separator = " ";
       if (param.defaultText) {
-        out << separator << "default: " << *param.defaultText;
+        out << separator << "default: " << flowValue(*param.defaultText);
         separator = ", ";
       }
-      if (!param.doc.empty()) out << separator << "doc: " << scalar(param.doc);
+      if (!param.doc.empty()) out << separator << "doc: " << flowValue(YAML::Node(param.doc));
       out << " }\n";
     }
   }
@@ -110,7 +123,7 @@ std::string formatPipeline(const Pipeline& pipeline) {
       out << "    params: {";
       std::string separator = " ";
       for (const auto& [name, text] : node.writtenParams) {
-        out << separator << name << ": " << text;
+        out << separator << name << ": " << flowValue(text);
         separator = ", ";
       }
       out << " }\n";

@@ -175,6 +175,10 @@ std::shared_ptr<const void> deserializeValue(TypeTag<Table>, ByteReader& in) {
   for (std::uint64_t c = 0; c < columns; ++c) header.push_back(in.text());
   auto table = std::make_shared<Table>(std::move(header));
   const auto rows = in.get<std::uint64_t>();
+  // Rows of a table without columns take no bytes, so running out of data
+  // cannot stop a corrupt row count: without this check it loops (and
+  // allocates) up to 2^64 times.
+  if (columns == 0 && rows > 1'000'000) throw CorruptData("table row count is implausible");
   for (std::uint64_t r = 0; r < rows; ++r) {
     std::vector<Cell> row;
     for (std::uint64_t c = 0; c < columns; ++c) {

@@ -6,6 +6,7 @@
 
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/node_list.hpp"
+#include "pcflow/nodes/output_folder.hpp"
 #include "pcflow/nodes/point_table_conversion.hpp"
 
 namespace pcflow::nodes {
@@ -35,6 +36,7 @@ static void runWritePoints(NodeContext& context) {
   if (pointFormat == PointFormat::xyz && !cloud.columns().empty() && !(cloud.columns().size() == 1 && cloud.has("normal")))
     context.warn("XYZ keeps positions and normals only; the other columns are not written");
   context.throwIfCancelled();
+  createOutputFolder(path);
   writePoints(toPointTable(cloud), path, pointFormat);
   context.wrote(path);
 }

@@ -4,6 +4,7 @@
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/graph/table.hpp"
 #include "pcflow/nodes/node_list.hpp"
+#include "pcflow/nodes/output_folder.hpp"
 
 namespace pcflow::nodes {
 
@@ -27,6 +28,7 @@ static void runWriteTable(NodeContext& context) {
     format = extension == ".csv" ? "csv" : extension == ".json" ? "json" : "markdown";
   }
   context.throwIfCancelled();
+  createOutputFolder(path);
   AtomicFile file(path);
   file.stream() << formatTable(table, parseTableFormat(format));
   file.commit();

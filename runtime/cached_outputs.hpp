@@ -21,6 +21,7 @@ struct CachedOutputs {
   std::map<std::string, Value, std::less<>> values;
   std::map<std::string, Digest, std::less<>> digests;
   std::vector<WrittenFile> files;
+  std::vector<std::pair<std::string, std::string>> notes;  // what the node noted for --explain
   std::string nodeType;  // for `pcflow cache ls`
   std::string nodeId;
 

@@ -102,6 +102,8 @@ std::optional<CachedOutputs> DiskCache::load(const Digest& key, const Registry& 
       outputs.digests[port] = Digest::fromHex(output.at("digest").get<std::string>());
     }
     if (expectedEnd != bytes.size()) return reject("has trailing bytes");
+    for (const auto& note : header->value("notes", nlohmann::json::array()))
+      outputs.notes.emplace_back(note.at(0).get<std::string>(), note.at(1).get<std::string>());
     for (const auto& file : header->at("files"))
       outputs.files.push_back({fs::path(file.at("path").get<std::string>()), file.at("size").get<std::uintmax_t>(),
                                Digest::fromHex(file.at("digest").get<std::string>())});
@@ -133,6 +135,7 @@ void DiskCache::store(const Digest& key, const CachedOutputs& outputs) const {
                                  {"checksum", checksum64(bytes.data(), bytes.size())}});
     payloads += bytes;
   }
+  header["notes"] = outputs.notes;
   header["files"] = nlohmann::json::array();
   for (const auto& file : outputs.files)
     header["files"].push_back({{"path", file.path.string()}, {"size", file.size}, {"digest", file.digest.hex()}});

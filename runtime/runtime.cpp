@@ -257,7 +257,7 @@ struct Runtime::Run {
       if (!digest) throw std::runtime_error("the written file '" + path.string() + "' cannot be read back");
       outputs->files.push_back({std::filesystem::absolute(path), std::filesystem::file_size(path), *digest});
     }
-    record.notes = context.notes();
+    outputs->notes = context.notes();
     record.outcome = cacheable ? NodeOutcome::computed : NodeOutcome::uncached;
     if (cacheable) {
       runtime.memory_.insert(record.key, outputs);
@@ -274,6 +274,7 @@ struct Runtime::Run {
 
   void finish(State& state, std::shared_ptr<const CachedOutputs> outputs, Clock::time_point started) {
     state.record.seconds = secondsSince(started);
+    state.record.notes = outputs->notes;
     state.record.bytes = outputs->byteSize();
     state.outputs = std::move(outputs);
   }

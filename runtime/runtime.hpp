@@ -21,7 +21,7 @@ namespace pcflow {
 struct RuntimeOptions {
   std::size_t memoryBudgetBytes = std::size_t{2} << 30;
   // The on-disk store (see defaultCacheDir()); empty: memory only.
-  std::filesystem::path cacheDir;
+  std::filesystem::path cacheDir{};
 };
 
 struct RunOptions {
@@ -31,9 +31,9 @@ struct RunOptions {
   ProgressListener* progress = nullptr;
   // Values a host application gives to source nodes, by node id: the node
   // is not run and its single output is this value.
-  std::map<std::string, Value, std::less<>> bindings;
+  std::map<std::string, Value, std::less<>> bindings{};
   // Which outputs the result keeps once nobody needs them; default: all.
-  std::function<bool(const std::string& node, const std::string& port, const Value&)> keep;
+  std::function<bool(const std::string& node, const std::string& port, const Value&)> keep{};
 };
 
 class RunResult {

@@ -114,6 +114,7 @@ PlyHeader parseHeader(std::string_view text, const std::string& file) {
       std::string_view name;
       if (!scanner.token(name)) scanner.fail("element without a name");
       const std::size_t count = scanner.count("element count");
+      if (!scanner.atLineEnd()) scanner.fail("unexpected text after the element count");
       header.elements.push_back({std::string(name), count, scanner.lineNumber(), {}});
     } else if (keyword == "property") {
       if (header.elements.empty()) scanner.fail("property before any element");

@@ -434,9 +434,20 @@ bool TextScanner::token(std::string_view& out) {
 }
 
 bool TextScanner::number(double& value) {
-  std::string_view text;
-  if (!token(text)) return false;
-  if (!parseNumber(text, value)) fail("'" + std::string(text) + "' is not a number");
+  if (atLineEnd()) return false;
+  // from_chars straight on the line (no separate pass to find the token's
+  // end); the number must then end at a separator or the end of the line.
+  const char* const begin = line_.data() + cursor_;
+  const char* const last = line_.data() + line_.size();
+  const char* first = begin;
+  if (*first == '+' && last - first > 1 && first[1] != '-') ++first;  // from_chars takes no '+'
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || (end != last && !isSeparator(*end))) {
+    std::string_view text;
+    token(text);
+    fail("'" + std::string(text) + "' is not a number");
+  }
+  cursor_ = static_cast<std::size_t>(end - line_.data());
   return true;
 }
 

@@ -12,9 +12,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -283,7 +285,7 @@ TEST_CASE("KdTree on an empty cloud finds nothing", "[knn]") {
   CHECK(indices.empty());
 }
 
-TEST_CASE("knnAll rejects k >= n and k = 0, radius queries a bad radius", "[knn]") {
+TEST_CASE("knnAll rejects k >= n, k = 0 and NaN points, radius queries a bad radius", "[knn]") {
   const std::vector<Vec3> points = randomCube(16, 13);
   for (bool includeSelf : {true, false}) {
     try {
@@ -298,6 +300,10 @@ TEST_CASE("knnAll rejects k >= n and k = 0, radius queries a bad radius", "[knn]
     CHECK_NOTHROW(knnAll(points, {.k = 15, .includeSelf = includeSelf}));
   }
   CHECK_THROWS_AS(knnAll(std::vector<Vec3>{}, {.k = 1}), std::invalid_argument);
+  std::vector<Vec3> withNan = points;
+  withNan[3].y() = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(knnAll(withNan, {.k = 4}), std::invalid_argument);
+  CHECK_THROWS_AS(radiusAll(withNan, 0.5), std::invalid_argument);
   for (double radius : {0.0, -1.0, std::numeric_limits<double>::infinity(),
                         std::numeric_limits<double>::quiet_NaN()}) {
     CHECK_THROWS_AS(radiusAll(points, radius), std::invalid_argument);

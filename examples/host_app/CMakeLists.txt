@@ -1,0 +1,16 @@
+# A host application embedding pcflow, built against an installed pcflow
+# (see README.md). It is its own project: nothing here reaches into the
+# pcflow source or build tree.
+cmake_minimum_required(VERSION 3.22)
+project(pcflow_host_app LANGUAGES CXX)
+
+find_package(pcflow 0.1 REQUIRED)
+message(STATUS "pcflow ${pcflow_VERSION}: ${pcflow_DIR}")
+
+add_executable(host_app main.cpp)
+target_compile_features(host_app PRIVATE cxx_std_20)
+set_target_properties(host_app PROPERTIES CXX_EXTENSIONS OFF)
+target_link_libraries(host_app PRIVATE pcflow::pcflow)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(host_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion)
+endif()

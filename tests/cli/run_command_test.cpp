@@ -1,0 +1,149 @@
+// `pcflow run` end to end on the shipped demo: progress, the result table,
+// cache hits on a rerun, partial recomputation after --set, determinism
+// across thread counts, exit codes and Ctrl-C.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <sstream>
+
+#include "support/cli.hpp"
+#include "support/test_nodes.hpp"
+
+using pcflow::test::CliOptions;
+using pcflow::test::runCli;
+
+namespace {
+
+const std::string kDemo = std::string(PCFLOW_SOURCE_DIR) + "/pipelines/demo.yaml";
+
+// The explain table's "cache" column by node id.
+std::map<std::string, std::string> explainOutcomes(const std::string& out) {
+  std::map<std::string, std::string> outcomes;
+  std::istringstream lines(out.substr(out.find("explain ")));
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("| ", 0) != 0 || line.find("| node") == 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream row(line.substr(1));
+    std::string cell;
+    while (std::getline(row, cell, '|')) {
+      const auto begin = cell.find_first_not_of(' '), end = cell.find_last_not_of(' ');
+      cells.push_back(begin == std::string::npos ? "" : cell.substr(begin, end - begin + 1));
+    }
+    if (cells.size() >= 3) outcomes[cells[0]] = cells[2];
+  }
+  return outcomes;
+}
+
+}  // namespace
+
+TEST_CASE("the demo prints progress and its table; a rerun is all cache hits", "[cli]") {
+  pcflow::test::TempDir work;
+  const std::string cache = (work / "cache").string();
+  const auto first = runCli({"run", kDemo, "--cache-dir", cache}, {.cwd = work.path()});
+  INFO(first.err);
+  REQUIRE(first.exitCode == 0);
+  CHECK_THAT(first.err, Catch::Contains("[7/7]"));
+  CHECK_THAT(first.out, Catch::Contains("| normal | rms_angle_deg |"));
+  CHECK(std::filesystem::exists(work / "out/demo/normals.ply"));
+  CHECK(std::filesystem::exists(work / "out/demo/errors.md"));
+
+  const auto second = runCli({"run", kDemo, "--cache-dir", cache, "--explain"}, {.cwd = work.path()});
+  REQUIRE(second.exitCode == 0);
+  CHECK_THAT(second.out, Catch::Contains("7 of 7 nodes from the cache"));
+  for (const auto& [node, outcome] : explainOutcomes(second.out)) {
+    INFO(node);
+    CHECK(outcome == "hit (disk)");
+  }
+
+  SECTION("--set knn.k=24 reruns knn and what depends on it, nothing else") {
+    const auto changed = runCli({"run", kDemo, "--cache-dir", cache, "--explain", "--set", "knn.k=24"}, {.cwd = work.path()});
+    REQUIRE(changed.exitCode == 0);
+    const auto outcome = explainOutcomes(changed.out);
+    CHECK(outcome.at("sample") == "hit (disk)");
+    CHECK(outcome.at("noisy") == "hit (disk)");
+    for (const char* node : {"knn", "pca", "errors", "table", "save"}) {
+      INFO(node);
+      CHECK(outcome.at(node) == "miss");
+    }
+  }
+  SECTION("a deleted output file makes its sink run again") {
+    std::filesystem::remove(work / "out/demo/normals.ply");
+    const auto rerun = runCli({"run", kDemo, "--cache-dir", cache, "--explain"}, {.cwd = work.path()});
+    REQUIRE(rerun.exitCode == 0);
+    CHECK(explainOutcomes(rerun.out).at("save") == "miss");
+    CHECK(std::filesystem::exists(work / "out/demo/normals.ply"));
+  }
+}
+
+TEST_CASE("the demo gives the same bytes at 1 and 2 threads", "[cli]") {
+  pcflow::test::TempDir work;
+  for (const char* threads : {"1", "2"}) {
+    const auto result = runCli({"run", kDemo, "--no-cache", "--threads", threads, "--set", std::string("out=out/t") + threads,
+                                "--progress", "none"},
+                               {.cwd = work.path()});
+    REQUIRE(result.exitCode == 0);
+  }
+  for (const char* file : {"normals.ply", "errors.md"}) {
+    INFO(file);
+    const std::string one = pcflow::test::readText(work / "out/t1" / file);
+    CHECK(!one.empty());
+    CHECK(one == pcflow::test::readText(work / "out/t2" / file));
+  }
+}
+
+TEST_CASE("progress json emits one JSON event per line for host applications", "[cli]") {
+  pcflow::test::TempDir work;
+  const auto result = runCli({"run", kDemo, "--no-cache", "--progress", "json", "--quiet"}, {.cwd = work.path()});
+  REQUIRE(result.exitCode == 0);
+  std::istringstream lines(result.err);
+  std::string line;
+  std::map<std::string, int> events;
+  while (std::getline(lines, line)) {
+    const auto event = nlohmann::json::parse(line);  // throws on a non-JSON line
+    ++events[event.at("event").get<std::string>()];
+  }
+  CHECK(events["run_started"] == 1);
+  CHECK(events["node_started"] == 7);
+  CHECK(events["node_finished"] == 7);
+  CHECK(events["run_finished"] == 1);
+  CHECK(result.out.empty());
+}
+
+TEST_CASE("exit codes: 2 invalid pipeline or usage, 1 runtime error", "[cli]") {
+  pcflow::test::TempDir work;
+  SECTION("usage") {
+    CHECK(runCli({"run"}).exitCode == 2);
+    CHECK(runCli({"frobnicate"}).exitCode == 2);
+    CHECK(runCli({"run", kDemo, "--progress", "loud"}).exitCode == 2);
+  }
+  SECTION("an invalid pipeline reports file:line:column and runs nothing") {
+    pcflow::test::writeText(work / "bad.yaml", "pcflow: 1\nnodes:\n  knn: { type: KNN, params: { kk: 3 } }\n");
+    const auto result = runCli({"run", (work / "bad.yaml").string(), "--no-cache"}, {.cwd = work.path()});
+    CHECK(result.exitCode == 2);
+    CHECK_THAT(result.err, Catch::Contains("bad.yaml:3:31: error: node type KNN has no parameter 'kk'"));
+    CHECK_THAT(result.err, Catch::Contains("did you mean \"k\"?"));
+    CHECK_THAT(result.err, Catch::Contains("needs input 'points'"));
+  }
+  SECTION("a node failing at run time") {
+    const auto result = runCli({"run", kDemo, "--no-cache", "--set", "n=10", "--progress", "none"}, {.cwd = work.path()});
+    CHECK(result.exitCode == 1);
+    CHECK_THAT(result.err, Catch::Contains("node 'knn' (KNN)"));
+    CHECK_THAT(result.err, Catch::Contains("k = 16"));
+    CHECK_FALSE(std::filesystem::exists(work / "out/demo/normals.ply"));
+  }
+}
+
+TEST_CASE("Ctrl-C cancels cleanly: exit 130, no output under its final name", "[cli]") {
+  pcflow::test::TempDir work;
+  // 2 million points keep KNN busy for a while on any machine
+  const auto result = runCli({"run", kDemo, "--no-cache", "--set", "n=2000000", "--progress", "json"},
+                             {.cwd = work.path(), .interruptWhenErrorContains = R"("event":"node_started","node":"knn")"});
+  INFO(result.err);
+  CHECK(result.exitCode == 130);
+  CHECK_THAT(result.err, Catch::Contains("interrupted"));
+  CHECK_FALSE(std::filesystem::exists(work / "out/demo/normals.ply"));
+  CHECK_FALSE(std::filesystem::exists(work / "out/demo/errors.md"));
+}

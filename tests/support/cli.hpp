@@ -1,0 +1,30 @@
+// Running the built `pcflow` executable from tests: exit code and output.
+#pragma once
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcflow::test {
+
+struct CliResult {
+  int exitCode = -1;  // the exit status, or 128 + signal
+  std::string out, err;
+};
+
+struct CliOptions {
+  std::filesystem::path cwd = PCFLOW_SOURCE_DIR;
+  std::vector<std::string> env{};  // extra NAME=VALUE entries
+  // Send SIGINT this long after the start (to test cancellation).
+  std::optional<std::chrono::milliseconds> interruptAfter{};
+  // Send it only once stderr contains this text (a sign the run is under way).
+  std::optional<std::string> interruptWhenErrorContains{};
+};
+
+CliResult runCli(const std::vector<std::string>& args, const CliOptions& options = {});
+
+std::string readText(const std::filesystem::path& file);
+void writeText(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace pcflow::test
