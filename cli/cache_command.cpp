@@ -33,6 +33,8 @@ Command addCacheCommand(CLI::App& app) {
   gc->add_option("--max-size", args->maxSize, "keep at most this much, e.g. 5G");
   gc->add_option("--max-age", args->maxAge, "remove entries unused for longer, e.g. 30d");
   CLI::App* clear = command->add_subcommand("clear", "Remove every entry");
+  // `pcflow cache ls --cache-dir D` as well as `pcflow cache --cache-dir D ls`
+  for (CLI::App* sub : {ls, stats, gc, clear}) sub->fallthrough();
   return [=] {
     const DiskCache cache(args->cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args->cacheDir));
     if (ls->parsed()) {

@@ -10,6 +10,7 @@ namespace pcflow {
 namespace {
 
 std::string formatNumber(double value) {
+  if (value == std::floor(value) && std::abs(value) < 1e15) return std::to_string(static_cast<long long>(value));
   char text[32];
   std::snprintf(text, sizeof text, "%.17g", value);
   // the shortest form that reads back identically
