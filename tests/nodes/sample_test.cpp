@@ -1,0 +1,32 @@
+// Sample as a node: the ground-truth columns the schema promises, exactly as
+// the geometry function computes them.
+#include <catch2/catch.hpp>
+
+#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+#include "support/run_pipeline.hpp"
+
+using namespace pcflow;
+
+TEST_CASE("Sample writes positions and exact ground truth for each shape", "[nodes]") {
+  for (const char* shape : {"sphere", "torus", "ellipsoid", "plane", "wave1", "wave2", "sharp"}) {
+    INFO(shape);
+    const auto result = test::runPipeline(std::string("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: ") + shape +
+                                          ", n: 500, seed: 4 } }\n");
+    const auto& cloud = result.output("s").as<PointCloud>();
+    CHECK(cloud.columnNames() == std::vector<std::string>{"dmax", "dmin", "gauss_curvature", "kmax", "kmin",
+                                                          "mean_curvature", "normal"});
+    const SampledShape expected = sampleShape({.shape = parseShape(shape), .count = 500, .seed = 4});
+    CHECK(std::equal(expected.positions.begin(), expected.positions.end(), cloud.positions().begin()));
+    const auto kmin = cloud.scalars("kmin"), kmax = cloud.scalars("kmax"), h = cloud.scalars("mean_curvature");
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      CHECK(kmin[i] <= kmax[i]);
+      CHECK(h[i] == Approx((kmin[i] + kmax[i]) / 2).margin(1e-12));
+    }
+  }
+}
+
+TEST_CASE("Sample's sphere radius reaches the ground truth: H = 1/R", "[nodes]") {
+  const auto result = test::runPipeline("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: sphere, radius: 2, n: 100 } }\n");
+  for (double h : result.output("s").as<PointCloud>().scalars("mean_curvature")) CHECK(h == Approx(0.5).epsilon(1e-12));
+}
