@@ -156,7 +156,21 @@ std::vector<std::string> compareWithSnapshot(const nlohmann::json& snapshot, con
       return differences;
     }
   }
-  compareSummaries(snapshot.at("summary"), value.summary(), "", tolerance, differences);
+  const nlohmann::json expected = snapshot.at("summary"), actual = value.summary();
+  // a different count makes every statistic differ: say that alone
+  for (const char* count : {"points", "frames", "vertices", "faces", "edges"})
+    if (expected.contains(count) && actual.contains(count) && expected.at(count) != actual.at(count)) {
+      differences.push_back(std::string(count == std::string("points") ? "point" : count) + " count: expected " +
+                            expected.at(count).dump() + ", got " + actual.at(count).dump());
+      return differences;
+    }
+  compareSummaries(expected, actual, "", tolerance, differences);
+  constexpr std::size_t kShown = 12;
+  if (differences.size() > kShown) {
+    const std::size_t more = differences.size() - kShown;
+    differences.resize(kShown);
+    differences.push_back("... and " + std::to_string(more) + " more");
+  }
   return differences;
 }
 
