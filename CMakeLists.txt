@@ -52,6 +52,9 @@ add_library(pcflow::pcflow ALIAS pcflow)
 target_include_directories(pcflow PUBLIC
   $<BUILD_INTERFACE:${PCFLOW_INCLUDE_ROOT}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The public headers need C++20 (std::span, concepts, defaulted comparisons): say so
+# in the exported target, so that consumers compile them as C++20.
+target_compile_features(pcflow PUBLIC cxx_std_20)
 target_include_directories(pcflow SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(pcflow
   PUBLIC Eigen3::Eigen OpenMeshCore nlohmann_json::nlohmann_json
@@ -77,8 +80,9 @@ install(TARGETS pcflow EXPORT pcflowTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS pcflow_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(folder ${PCFLOW_FOLDERS})
+  # parallel.hpp (TBB) and node_list.hpp (built-in registration) are internal
   install(DIRECTORY ${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcflow/${folder}
-    FILES_MATCHING PATTERN "*.hpp")
+    FILES_MATCHING PATTERN "*.hpp" PATTERN "parallel.hpp" EXCLUDE PATTERN "node_list.hpp" EXCLUDE)
 endforeach()
 install(EXPORT pcflowTargets NAMESPACE pcflow:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcflow)
 configure_package_config_file(cmake/pcflowConfig.cmake.in

@@ -47,9 +47,12 @@ class KdTree {
   // "No point": the default for the `excluded` arguments.
   static constexpr Index noIndex = std::numeric_limits<Index>::max();
 
-  // Points per leaf. Measured with knnAll (k = 16, 10^6 points on a sphere,
-  // one thread): 10 -> 1.00, 16 -> 0.93, 24 -> 0.97, 32 -> 1.05 of the time
-  // at 10; see the report in docs/ when bench/ has one.
+  // Points per leaf, chosen by measurement: 10^6 uniform points of a sphere,
+  // k-NN queries in leaf order, one thread, CPU time of interleaved batches
+  // relative to nanoflann's default of 10. For k = 16: leaf 8 1.024, 12 0.986,
+  // 16 0.987, 20 0.980, 24 0.988, 32 1.002; k = 6 and k = 32 alike (leaf 16:
+  // 0.990 and 0.975). The optimum is flat from 12 to 24, and 16 is within 1%
+  // of the best for k from 6 to 32; building takes 0.41 s at 16, 0.45 s at 10.
   static constexpr std::size_t defaultLeafSize = 16;
 
   // Builds the tree. `points` is borrowed: it must outlive the tree and not

@@ -7,19 +7,20 @@ namespace pcflow {
 
 static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
+static unsigned byteAt(std::string_view bytes, std::size_t i) { return static_cast<unsigned char>(bytes[i]); }
+
 std::string base64Encode(std::string_view bytes) {
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned word = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
-                          static_cast<unsigned char>(bytes[i + 2]);
+    const unsigned word = byteAt(bytes, i) << 16 | byteAt(bytes, i + 1) << 8 | byteAt(bytes, i + 2);
     for (int shift = 18; shift >= 0; shift -= 6) out += kAlphabet[word >> shift & 63];
   }
   const std::size_t rest = bytes.size() - i;
   if (rest) {
-    unsigned word = static_cast<unsigned char>(bytes[i]) << 16;
-    if (rest == 2) word |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    unsigned word = byteAt(bytes, i) << 16;
+    if (rest == 2) word |= byteAt(bytes, i + 1) << 8;
     out += kAlphabet[word >> 18 & 63];
     out += kAlphabet[word >> 12 & 63];
     out += rest == 2 ? kAlphabet[word >> 6 & 63] : '=';

@@ -187,8 +187,14 @@ struct Runtime::Run {
         throw std::invalid_argument("the bound value is a " + std::string(bound->second.typeName()) +
                                     "; this node's output is a " +
                                     (spec.outputs().empty() ? "nothing" : spec.outputs().front().typeName()));
-      auto outputs = std::make_shared<CachedOutputs>();
       const std::string& port = spec.outputs().front().name;
+      // a bound cloud must carry the columns the pipeline was checked against
+      if (auto declared = node.outputColumns.find(port);
+          declared != node.outputColumns.end() && declared->second && bound->second.is<PointCloud>())
+        for (const auto& column : *declared->second)
+          if (!bound->second.as<PointCloud>().has(column))
+            throw std::invalid_argument("the bound cloud lacks the declared column '" + column + "'");
+      auto outputs = std::make_shared<CachedOutputs>();
       outputs->values[port] = bound->second;
       outputs->digests[port] = bound->second.digest();
       record.key = outputs->digests[port];
@@ -305,7 +311,12 @@ Runtime::~Runtime() = default;
 RunResult Runtime::run(const Pipeline& pipeline, const RunOptions& options) {
   cancelRequested_ = false;
   for (const auto& [id, value] : options.bindings)
-    if (!pipeline.find(id)) throw std::invalid_argument("a value is bound to unknown node '" + id + "'");
+    if (!pipeline.find(id)) {
+      RunResult refused;
+      refused.ok_ = false;
+      refused.error_ = "a value is bound to unknown node '" + id + "'";
+      return refused;
+    }
   Run run(*this, pipeline, options);
   if (options.progress) options.progress->runStarted(pipeline.nodes.size());
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();

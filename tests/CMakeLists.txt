@@ -4,7 +4,7 @@ include(Catch)
 file(GLOB_RECURSE PCFLOW_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(pcflow_tests ${PCFLOW_TEST_SOURCES})
-target_link_libraries(pcflow_tests PRIVATE pcflow Catch2::Catch2 TBB::tbb nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(pcflow_tests PRIVATE pcflow Catch2::Catch2 TBB::tbb nlohmann_json::nlohmann_json yaml-cpp liblzf::liblzf)
 target_include_directories(pcflow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_include_directories(pcflow_tests SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_compile_options(pcflow_tests PRIVATE ${PCFLOW_WARNINGS} -Wno-conversion -Wno-sign-conversion -Wno-double-promotion)

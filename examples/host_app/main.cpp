@@ -134,7 +134,9 @@ void checkResult(const PointCloud& input, const PointCloud& output, Checks& chec
   for (std::size_t i = 0; i < output.size(); ++i) sameOrder &= origin[i] == static_cast<double>(i);
   checks.expect(sameOrder, "origin column passed through Scale and PCAFrame in order");
 
-  // Positions: one multiplication each, so equal up to rounding (relative 1e-15).
+  // Positions: this repeats Scale's one multiplication per coordinate, so the
+  // two agree exactly; 1e-15 relative leaves room for a compiler that fuses
+  // operations differently.
   double worstPosition = 0;
   for (std::size_t i = 0; i < output.size(); ++i)
     worstPosition = std::max(worstPosition, (output.positions()[i] - kFactor * input.positions()[i]).norm() /

@@ -11,7 +11,9 @@ struct ReadOptions {
   // become the column "normal". Empty: inferred from the first row (3 values:
   // x y z; 6: x y z nx ny nz). readPoints rejects it for other formats, whose
   // headers name their fields.
-  std::vector<std::string> columns = {};  // (= {}: {.dropInvalid = true} needs no columns)
+  // (`= {}` lets callers write {.dropInvalid = true} without a g++ 12
+  // -Wmissing-field-initializers warning.)
+  std::vector<std::string> columns = {};
   // Points with a NaN or infinite coordinate are an error naming the first
   // one; with dropInvalid they are removed (from positions and every column)
   // and the table gets a warning saying how many.

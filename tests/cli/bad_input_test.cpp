@@ -9,7 +9,7 @@
 #include "support/test_nodes.hpp"
 
 using pcflow::test::runCli;
-using pcflow::test::writeText;
+using pcflow::test::writeFile;
 
 namespace {
 
@@ -36,7 +36,7 @@ std::string gridRows(int count, const char* nanAt = nullptr, int nanRow = -1) {
 struct Case {
   pcflow::test::TempDir work;
   pcflow::test::CliResult run(const std::string& pipeline) {
-    writeText(work / "p.yaml", pipeline);
+    writeFile(work / "p.yaml", pipeline);
     return runCli({"run", (work / "p.yaml").string(), "--no-cache", "--progress", "none"}, {.cwd = work.path()});
   }
   bool wroteNothing() const { return !std::filesystem::exists(work / "out/result.ply"); }
@@ -64,7 +64,7 @@ TEST_CASE("bad input: a truncated binary PLY", "[cli][bad_input]") {
   Case c;
   std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
   ply += std::string(12 * 40, '\0');  // 40 of the 100 vertices
-  writeText(c.work / "cut.ply", ply);
+  writeFile(c.work / "cut.ply", ply);
   const auto result = c.run(readPipeline("cut.ply"));
   CHECK(result.exitCode == 1);
   CHECK_THAT(result.err, Catch::Contains("cut.ply"));
@@ -74,7 +74,7 @@ TEST_CASE("bad input: a truncated binary PLY", "[cli][bad_input]") {
 
 TEST_CASE("bad input: a PLY whose element count disagrees with its data", "[cli][bad_input]") {
   Case c;
-  writeText(c.work / "short.ply", asciiPly(gridRows(20), 25));
+  writeFile(c.work / "short.ply", asciiPly(gridRows(20), 25));
   const auto result = c.run(readPipeline("short.ply"));
   CHECK(result.exitCode == 1);
   CHECK_THAT(result.err, Catch::Contains("short.ply"));
@@ -84,7 +84,7 @@ TEST_CASE("bad input: a PLY whose element count disagrees with its data", "[cli]
 
 TEST_CASE("bad input: a PLY header with an unknown property type", "[cli][bad_input]") {
   Case c;
-  writeText(c.work / "odd.ply", asciiPly(gridRows(20), 20, "property flt x\nproperty float y\nproperty float z\n"));
+  writeFile(c.work / "odd.ply", asciiPly(gridRows(20), 20, "property flt x\nproperty float y\nproperty float z\n"));
   const auto result = c.run(readPipeline("odd.ply"));
   CHECK(result.exitCode != 0);
   CHECK_THAT(result.err, Catch::Contains("odd.ply:4"));
@@ -94,7 +94,7 @@ TEST_CASE("bad input: a PLY header with an unknown property type", "[cli][bad_in
 
 TEST_CASE("bad input: NaN coordinates are rejected with the first index, or dropped on request", "[cli][bad_input]") {
   Case c;
-  writeText(c.work / "nan.xyz", gridRows(30, "nan 1 2", 7) + gridRows(1, "1 inf 0", 0));
+  writeFile(c.work / "nan.xyz", gridRows(30, "nan 1 2", 7) + gridRows(1, "1 inf 0", 0));
   const auto rejected = c.run(readPipeline("nan.xyz"));
   CHECK(rejected.exitCode == 1);
   CHECK_THAT(rejected.err, Catch::Contains("nan.xyz"));
@@ -111,7 +111,7 @@ TEST_CASE("bad input: NaN coordinates are rejected with the first index, or drop
 
 TEST_CASE("bad input: an empty cloud", "[cli][bad_input]") {
   Case c;
-  writeText(c.work / "empty.ply", asciiPly("", 0));
+  writeFile(c.work / "empty.ply", asciiPly("", 0));
   const auto result = c.run(readPipeline("empty.ply"));
   CHECK(result.exitCode == 1);
   CHECK_THAT(result.err, Catch::Contains("'empty.ply' holds no points"));
@@ -120,7 +120,7 @@ TEST_CASE("bad input: an empty cloud", "[cli][bad_input]") {
 
 TEST_CASE("bad input: k not smaller than the number of points", "[cli][bad_input]") {
   Case c;
-  writeText(c.work / "few.xyz", gridRows(8));
+  writeFile(c.work / "few.xyz", gridRows(8));
   const auto result = c.run(readPipeline("few.xyz", 8));
   CHECK(result.exitCode == 1);
   CHECK_THAT(result.err, Catch::Contains("node 'knn' (KNN)"));
@@ -130,7 +130,7 @@ TEST_CASE("bad input: k not smaller than the number of points", "[cli][bad_input
 
 TEST_CASE("bad input: an unwritable output path is reported before anything runs", "[cli][bad_input]") {
   Case c;
-  writeText(c.work / "ok.xyz", gridRows(20));
+  writeFile(c.work / "ok.xyz", gridRows(20));
   std::string pipeline = readPipeline("ok.xyz");
   // a regular file where a folder should be: unwritable for every user, root included
   pipeline.replace(pipeline.find("out/result.ply"), 14, "ok.xyz/result.ply");

@@ -46,7 +46,7 @@ TEST_CASE("pcflow graph prints dot and mermaid with every node and wire", "[cli]
 TEST_CASE("pcflow fmt: one canonical form, --check and --in-place", "[cli]") {
   pcflow::test::TempDir work;
   const auto file = work / "messy.yaml";
-  pcflow::test::writeText(file, "# header comment\nnodes:\n  b:   {in: {points: a}, type: KNN}\n  # the source\n  a: {type: Sample,\n      params: {n: 50}}\npcflow: 1\n");
+  pcflow::test::writeFile(file, "# header comment\nnodes:\n  b:   {in: {points: a}, type: KNN}\n  # the source\n  a: {type: Sample,\n      params: {n: 50}}\npcflow: 1\n");
   CHECK(runCli({"fmt", "--check", file.string()}).exitCode == 1);
   const auto printed = runCli({"fmt", file.string()});
   REQUIRE(printed.exitCode == 0);
@@ -67,7 +67,7 @@ TEST_CASE("pcflow cache ls, stats, gc and clear manage the store", "[cli]") {
   CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache}).out, Catch::Contains("entries: 7"));
   // a namespace left by another build is stale: gc removes it and nothing else of ours
   std::filesystem::create_directories(work / "cache/v1-0123456789abcdef/objects");
-  pcflow::test::writeText(work / "cache/v1-0123456789abcdef/objects/x.entry", "old");
+  pcflow::test::writeFile(work / "cache/v1-0123456789abcdef/objects/x.entry", "old");
   std::filesystem::create_directories(work / "cache/keep-me");
   CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache}).out, Catch::Contains("stale builds: 1"));
   CHECK_THAT(runCli({"cache", "gc", "--cache-dir", cache}).out, Catch::Contains("removed 1 entries"));

@@ -39,7 +39,7 @@ std::map<std::string, std::string> explainOutcomes(const std::string& out) {
 
 }  // namespace
 
-TEST_CASE("the demo prints progress and its table; a rerun is all cache hits", "[cli]") {
+TEST_CASE("the demo prints progress and its table, a rerun is all cache hits", "[cli]") {
   pcflow::test::TempDir work;
   const std::string cache = (work / "cache").string();
   const auto first = runCli({"run", kDemo, "--cache-dir", cache}, {.cwd = work.path()});
@@ -88,9 +88,9 @@ TEST_CASE("the demo gives the same bytes at 1 and 2 threads", "[cli]") {
   }
   for (const char* file : {"normals.ply", "errors.md"}) {
     INFO(file);
-    const std::string one = pcflow::test::readText(work / "out/t1" / file);
+    const std::string one = pcflow::test::readFile(work / "out/t1" / file);
     CHECK(!one.empty());
-    CHECK(one == pcflow::test::readText(work / "out/t2" / file));
+    CHECK(one == pcflow::test::readFile(work / "out/t2" / file));
   }
 }
 
@@ -120,7 +120,7 @@ TEST_CASE("exit codes: 2 invalid pipeline or usage, 1 runtime error", "[cli]") {
     CHECK(runCli({"run", kDemo, "--progress", "loud"}).exitCode == 2);
   }
   SECTION("an invalid pipeline reports file:line:column and runs nothing") {
-    pcflow::test::writeText(work / "bad.yaml", "pcflow: 1\nnodes:\n  knn: { type: KNN, params: { kk: 3 } }\n");
+    pcflow::test::writeFile(work / "bad.yaml", "pcflow: 1\nnodes:\n  knn: { type: KNN, params: { kk: 3 } }\n");
     const auto result = runCli({"run", (work / "bad.yaml").string(), "--no-cache"}, {.cwd = work.path()});
     CHECK(result.exitCode == 2);
     CHECK_THAT(result.err, Catch::Contains("bad.yaml:3:31: error: node type KNN has no parameter 'kk'"));

@@ -33,7 +33,7 @@ struct Block {
 
 std::vector<Block> fencedBlocks(const fs::path& markdown) {
   std::vector<Block> blocks;
-  std::istringstream lines(test::readText(markdown));
+  std::istringstream lines(test::readFile(markdown));
   std::string line, pendingName;
   std::optional<Block> open;
   static const std::regex marker(R"(<!--\s*file:\s*(\S+)\s*-->)");
@@ -87,7 +87,7 @@ TEST_CASE("docs/nodes.md is the reference generated from the schemas", "[docs]")
   Registry registry;
   registerBuiltinNodes(registry);
   INFO("regenerate it: build/pcflow describe --all --format markdown > docs/nodes.md");
-  CHECK(test::readText(kSource / "docs/nodes.md") == nodeReferenceMarkdown(registry));
+  CHECK(test::readFile(kSource / "docs/nodes.md") == nodeReferenceMarkdown(registry));
 }
 
 TEST_CASE("every example in README.md and docs/ runs", "[docs]") {
@@ -100,7 +100,7 @@ TEST_CASE("every example in README.md and docs/ runs", "[docs]") {
     for (const Block& block : fencedBlocks(markdown)) {
       INFO(markdown.filename().string() << ":" << block.line);
       if (block.language == "yaml") {
-        if (!block.fileName.empty()) test::writeText(work / block.fileName, block.text);
+        if (!block.fileName.empty()) test::writeFile(work / block.fileName, block.text);
         // named blocks may be broken on purpose; a console block says how
         if (block.fileName.empty()) CHECK_NOTHROW(loadPipelineText(block.text, registry));
       } else if (block.language == "console") {
@@ -134,7 +134,7 @@ TEST_CASE("every example in README.md and docs/ runs", "[docs]") {
         for (std::string line; std::getline(lines, line);)
           if (!trim(line).empty() && trim(line) != "...") wanted.push_back(trim(line));
         const bool found = std::any_of(sources.begin(), sources.end(), [&](const fs::path& file) {
-          const std::string text = test::readText(file);
+          const std::string text = test::readFile(file);
           return std::all_of(wanted.begin(), wanted.end(), [&](const std::string& w) { return text.find(w) != std::string::npos; });
         });
         INFO(block.text);

@@ -12,7 +12,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -56,22 +55,22 @@ std::string quoted(const std::string& word) {
 }
 
 struct Ran {
+  std::string command;
   int exitCode = -1;
   std::string output;  // stdout and stderr together
-  double seconds = 0;
+
+  std::string text() const { return "$ " + command + "\n" + output; }
 };
 
-// Runs `words` through the shell with stdout and stderr captured in `log`.
+// Runs `words` through the shell, after `environment` (e.g. "env -u X"),
+// with stdout and stderr captured in `log`.
 Ran run(const std::vector<std::string>& words, const fs::path& log, const std::string& environment = {}) {
-  std::string command = environment;
-  for (const auto& word : words) command += (command.empty() ? "" : " ") + quoted(word);
-  command += " >" + quoted(log.string()) + " 2>&1 </dev/null";
-  const auto start = std::chrono::steady_clock::now();
-  const int status = std::system(command.c_str());
   Ran ran;
-  ran.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ran.command = environment;
+  for (const auto& word : words) ran.command += (ran.command.empty() ? "" : " ") + quoted(word);
+  const int status = std::system((ran.command + " >" + quoted(log.string()) + " 2>&1 </dev/null").c_str());
   ran.exitCode = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  ran.output = "$ " + command + "\n" + readFile(log);
+  ran.output = readFile(log);
   return ran;
 }
 
@@ -111,11 +110,7 @@ TEST_CASE("host_app builds against an installed pcflow and passes its checks", "
   const fs::path binaryDir = PCFLOW_BINARY_DIR;
   auto cache = readCmakeCache(binaryDir / "CMakeCache.txt");
   const std::string cmake = fs::is_regular_file(cache["CMAKE_COMMAND"]) ? cache["CMAKE_COMMAND"] : "cmake";
-
-  Workspace workspace;
-  const fs::path& root = workspace.root();
-  INFO("workspace (kept when a REQUIRE fails): " << root.string());
-  if (run({cmake, "--version"}, root / "cmake-version.log").exitCode != 0) {
+  if (run({cmake, "--version"}, "/dev/null").exitCode != 0) {
     const std::string reason = "needs cmake to build examples/host_app: '" + cmake + "' cannot be run";
     if (std::getenv("PCFLOW_SKIP_EXIT_CODE")) pcflow::test::exitSkipped(reason);
     WARN("skipped: " << reason);
@@ -123,25 +118,33 @@ TEST_CASE("host_app builds against an installed pcflow and passes its checks", "
   }
   const std::string libDir = cache.count("CMAKE_INSTALL_LIBDIR") ? cache["CMAKE_INSTALL_LIBDIR"] : "lib";
   const std::string includeDir = cache.count("CMAKE_INSTALL_INCLUDEDIR") ? cache["CMAKE_INSTALL_INCLUDEDIR"] : "include";
+  const std::string buildType = cache["CMAKE_BUILD_TYPE"].empty() ? "Release" : cache["CMAKE_BUILD_TYPE"];
+
+  Workspace workspace;
+  const fs::path& root = workspace.root();
+  INFO("workspace (kept when a REQUIRE fails): " << root.string());
   const fs::path prefix = root / "prefix";
-
-  // 1. install, as a user would
-  const Ran install = run({cmake, "--install", binaryDir.string(), "--prefix", prefix.string()}, root / "install.log");
-  INFO(install.output);
-  REQUIRE(install.exitCode == 0);
-
-  for (const char* folder : {"geometry", "graph", "nodes", "runtime"}) {
-    INFO("installed headers of " << folder);
-    CHECK_FALSE(filesIn(prefix / includeDir / "pcflow" / folder, ".hpp").empty());
-  }
   const fs::path packageDir = prefix / libDir / "cmake" / "pcflow";
-  REQUIRE(fs::is_regular_file(packageDir / "pcflowConfig.cmake"));
-  // Relocatable: the package files locate everything from their own place.
-  for (const fs::path& file : filesIn(packageDir, ".cmake")) {
-    const std::string text = readFile(file);
-    for (const fs::path& tree : {binaryDir, sourceDir, prefix}) {
-      INFO(file.filename().string() << " must not name " << tree.string());
-      CHECK(text.find(tree.string()) == std::string::npos);
+
+  {  // 1. install, as a user would; the package must be relocatable
+    const Ran install = run({cmake, "--install", binaryDir.string(), "--prefix", prefix.string()}, root / "install.log");
+    INFO(install.text());
+    REQUIRE(install.exitCode == 0);
+    for (const char* folder : {"geometry", "graph", "nodes", "runtime"}) {
+      INFO("installed headers of " << folder);
+      CHECK_FALSE(filesIn(prefix / includeDir / "pcflow" / folder, ".hpp").empty());
+    }
+    REQUIRE(fs::is_regular_file(packageDir / "pcflowConfig.cmake"));
+    // consumers compile the headers as C++20 because the target says so
+    CHECK_THAT(readFile(packageDir / "pcflowTargets.cmake"),
+               Catch::Contains("INTERFACE_COMPILE_FEATURES \"cxx_std_20\""));
+    // the package files find everything relative to their own place
+    for (const fs::path& file : filesIn(packageDir, ".cmake")) {
+      const std::string text = readFile(file);
+      for (const fs::path& tree : {binaryDir, sourceDir, prefix}) {
+        INFO(file.filename().string() << " must not name " << tree.string());
+        CHECK(text.find(tree.string()) == std::string::npos);
+      }
     }
   }
 
@@ -152,65 +155,68 @@ TEST_CASE("host_app builds against an installed pcflow and passes its checks", "
   fs::create_directories(hostSource);
   for (const auto& entry : fs::directory_iterator(sourceDir / "examples" / "host_app"))
     if (entry.is_regular_file()) fs::copy_file(entry.path(), hostSource / entry.path().filename());
+  {
+    std::vector<std::string> configure = {cmake, "-S", hostSource.string(), "-B", hostBuild.string(),
+                                          "-DCMAKE_PREFIX_PATH=" + prefix.string(),
+                                          "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF",
+                                          "-DCMAKE_COMPILE_WARNING_AS_ERROR=ON",
+                                          "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON",
+                                          "-DCMAKE_BUILD_TYPE=" + buildType};
+    if (!cache["CMAKE_GENERATOR"].empty()) configure.insert(configure.end(), {"-G", cache["CMAKE_GENERATOR"]});
+    // the toolchain of the tree being installed: its compiler, and flags such
+    // as -fsanitize=address that the host must share with libpcflow
+    for (const char* variable : {"CMAKE_MAKE_PROGRAM", "CMAKE_CXX_COMPILER", "CMAKE_CXX_FLAGS", "CMAKE_EXE_LINKER_FLAGS"})
+      if (!cache[variable].empty()) configure.push_back(std::string("-D") + variable + "=" + cache[variable]);
+    const Ran configured = run(configure, root / "configure.log");
+    INFO(configured.text());
+    REQUIRE(configured.exitCode == 0);
+    // the package just installed, not one found elsewhere on the system
+    CHECK_THAT(configured.output, Catch::Contains("-- pcflow ") && Catch::Contains(packageDir.string()));
+  }
+  {
+    const Ran built = run({cmake, "--build", hostBuild.string(), "--parallel", "2"}, root / "build.log");
+    INFO(built.text());
+    REQUIRE(built.exitCode == 0);
+    // only installed headers: no include path into the source tree or the
+    // build tree's linked include folder
+    const std::string compileCommands = readFile(hostBuild / "compile_commands.json");
+    CHECK_THAT(compileCommands, Catch::Contains((prefix / includeDir).string()));
+    CHECK(compileCommands.find(binaryDir.string()) == std::string::npos);
+    CHECK(compileCommands.find(sourceDir.string()) == std::string::npos);
+  }
 
-  std::vector<std::string> configure = {cmake, "-S", hostSource.string(), "-B", hostBuild.string(),
-                                        "-DCMAKE_PREFIX_PATH=" + prefix.string(),
-                                        "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF",
-                                        "-DCMAKE_COMPILE_WARNING_AS_ERROR=ON",
-                                        "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON",
-                                        "-DCMAKE_BUILD_TYPE=" + (cache["CMAKE_BUILD_TYPE"].empty()
-                                                                     ? std::string("Release")
-                                                                     : cache["CMAKE_BUILD_TYPE"])};
-  if (!cache["CMAKE_GENERATOR"].empty()) configure.insert(configure.end(), {"-G", cache["CMAKE_GENERATOR"]});
-  if (!cache["CMAKE_MAKE_PROGRAM"].empty()) configure.push_back("-DCMAKE_MAKE_PROGRAM=" + cache["CMAKE_MAKE_PROGRAM"]);
-  // the toolchain of the tree being installed: its compiler, and flags such
-  // as -fsanitize=address that the host must share with libpcflow
-  for (const char* variable : {"CMAKE_CXX_COMPILER", "CMAKE_CXX_FLAGS", "CMAKE_EXE_LINKER_FLAGS"})
-    if (!cache[variable].empty()) configure.push_back(std::string("-D") + variable + "=" + cache[variable]);
-  const Ran configured = run(configure, root / "configure.log");
-  INFO(configured.output);
-  REQUIRE(configured.exitCode == 0);
-  // the installed package, not one found elsewhere on the system
-  CHECK_THAT(configured.output, Catch::Contains("-- pcflow ") && Catch::Contains(packageDir.string()));
-
-  const Ran built = run({cmake, "--build", hostBuild.string(), "--parallel", "2"}, root / "build.log");
-  INFO(built.output);
-  REQUIRE(built.exitCode == 0);
-  // Only installed headers: no include path into the source tree or the
-  // build tree's linked include folder.
-  const std::string compileCommands = readFile(hostBuild / "compile_commands.json");
-  CHECK_THAT(compileCommands, Catch::Contains((prefix / includeDir).string()));
-  CHECK(compileCommands.find(binaryDir.string()) == std::string::npos);
-  CHECK(compileCommands.find(sourceDir.string()) == std::string::npos);
-
-  // 3. run it: exit 0 and the lines that say what was checked
+  // 3. run it, without LD_LIBRARY_PATH: exit 0 and the lines that say what
+  // was checked
   const fs::path executable = hostBuild / "host_app";
   REQUIRE(fs::is_regular_file(executable));
-  const Ran ran = run({executable.string()}, root / "run.log", "env -u LD_LIBRARY_PATH");
-  INFO(ran.output);
-  CHECK(ran.exitCode == 0);
-  CHECK_THAT(ran.output, Catch::Contains("ok   positions scaled by 2.5"));
-  CHECK_THAT(ran.output, Catch::Contains("ok   normals are ±z within 1e-9"));
-  CHECK_THAT(ran.output, Catch::Contains("ok   a second run is served from the memory cache"));
-  CHECK_THAT(ran.output, Catch::Contains("host_app: caught PipelineError:"));
-  CHECK_THAT(ran.output, Catch::Contains("has no parameter 'factr' (hint: did you mean \"factor\"?)"));
-  CHECK_THAT(ran.output, Catch::Contains("checks passed"));
-  CHECK(ran.output.find("FAIL") == std::string::npos);
+  {
+    const Ran ran = run({executable.string()}, root / "run.log", "env -u LD_LIBRARY_PATH");
+    INFO(ran.text());
+    CHECK(ran.exitCode == 0);
+    CHECK_THAT(ran.output, Catch::Contains("ok   positions scaled by 2.5"));
+    CHECK_THAT(ran.output, Catch::Contains("ok   normals are ±z within 1e-9"));
+    CHECK_THAT(ran.output, Catch::Contains("ok   a second run is served from the memory cache"));
+    CHECK_THAT(ran.output, Catch::Contains("host_app: caught PipelineError:"));
+    CHECK_THAT(ran.output, Catch::Contains("has no parameter 'factr' (hint: did you mean \"factor\"?)"));
+    CHECK_THAT(ran.output, Catch::Contains("checks passed"));
+    CHECK(ran.output.find("FAIL") == std::string::npos);
+  }
 
 #if defined(__GLIBC__)
-  // 4. how the loader resolved it (what ldd prints): the versioned SONAME
-  // libpcflow.so.N, found in the prefix through the executable's RUNPATH
-  const Ran loaded = run({executable.string()}, root / "ldd.log", "env -u LD_LIBRARY_PATH LD_TRACE_LOADED_OBJECTS=1");
-  INFO(loaded.output);
-  REQUIRE(loaded.exitCode == 0);
-  const auto at = loaded.output.find("libpcflow.so.");
-  REQUIRE(at != std::string::npos);
-  const auto lineEnd = loaded.output.find('\n', at);
-  const std::string line = loaded.output.substr(at, lineEnd - at);
-  const auto arrow = line.find(" => ");
-  REQUIRE(arrow != std::string::npos);
-  const fs::path resolved = line.substr(arrow + 4, line.rfind(" (") - arrow - 4);
-  CHECK(fs::equivalent(resolved.parent_path(), prefix / libDir));
-  CHECK(loaded.output.find("not found") == std::string::npos);
+  {  // 4. how the loader resolves it (what ldd prints): through the versioned
+     // SONAME libpcflow.so.N, to the prefix, by the executable's RUNPATH
+    const Ran loaded = run({executable.string()}, root / "ldd.log", "env -u LD_LIBRARY_PATH LD_TRACE_LOADED_OBJECTS=1");
+    INFO(loaded.text());
+    REQUIRE(loaded.exitCode == 0);
+    CHECK(loaded.output.find("not found") == std::string::npos);
+    const auto at = loaded.output.find("libpcflow.so.");
+    REQUIRE(at != std::string::npos);
+    const std::string line = loaded.output.substr(at, loaded.output.find('\n', at) - at);  // "libpcflow.so.0 => PATH (0x...)"
+    const auto arrow = line.find(" => ");
+    REQUIRE(arrow != std::string::npos);
+    const fs::path resolved = line.substr(arrow + 4, line.rfind(" (") - arrow - 4);
+    REQUIRE(fs::exists(resolved));
+    CHECK(fs::equivalent(resolved.parent_path(), prefix / libDir));
+  }
 #endif
 }

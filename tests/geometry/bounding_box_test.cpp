@@ -24,7 +24,7 @@ TEST_CASE("bounding box and diagonal of a few points", "[noise][bounding_box]") 
   CHECK(pcflow::boundingBoxDiagonal(single) == 0);
 }
 
-TEST_CASE("the empty cloud has the empty box and diagonal 0; NaN is skipped", "[noise][bounding_box]") {
+TEST_CASE("the empty cloud has the empty box and diagonal 0, NaN is skipped", "[noise][bounding_box]") {
   const pcflow::BoundingBox empty = pcflow::boundingBox({});
   CHECK(empty.empty());
   CHECK(empty.min.x() == std::numeric_limits<double>::infinity());

@@ -210,7 +210,7 @@ TEST_CASE("Goldman's closed forms for K and H agree on tori, ellipsoids and any 
   }
 }
 
-TEST_CASE("scaling F by a positive constant changes nothing; negating it flips", "[shapes][implicit_curvature]") {
+TEST_CASE("scaling F by a positive constant changes nothing, negating it flips", "[shapes][implicit_curvature]") {
   Vec3 g;
   Mat3 hs;
   torusDerivatives(1, 0.35, 0.3, 2.0, g, hs);

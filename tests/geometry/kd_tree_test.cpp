@@ -293,7 +293,8 @@ TEST_CASE("knnAll rejects k >= n, k = 0 and NaN points, radius queries a bad rad
       FAIL("k = n was accepted");
     } catch (const std::invalid_argument& error) {
       CHECK(std::string(error.what()) ==
-            "k = 16 needs at least 17 points (k neighbors plus the point itself); the cloud has 16");
+            "k = 16 needs at least 17 points (k neighbors plus the point itself); "
+            "the cloud has 16");
     }
     CHECK_THROWS_AS(knnAll(points, {.k = 40, .includeSelf = includeSelf}), std::invalid_argument);
     CHECK_THROWS_AS(knnAll(points, {.k = 0, .includeSelf = includeSelf}), std::invalid_argument);

@@ -181,8 +181,9 @@ TEST_CASE("PCA frames are identical at 1 and 2 threads", "[plane_fit][pca_frames
   const std::vector<Vec3> points = fibonacciSphere(30000);
   const NeighborLists neighbors = knnAll(points, {.k = 16});
   PcaFrames one, two;
-  tbb::task_arena(1).execute([&] { one = pcaFrames(points, neighbors, {.kernel = Kernel::wendland}); });
-  tbb::task_arena(2).execute([&] { two = pcaFrames(points, neighbors, {.kernel = Kernel::wendland}); });
+  const PcaFrameOptions options{.kernel = Kernel::wendland};
+  tbb::task_arena(1).execute([&] { one = pcaFrames(points, neighbors, options); });
+  tbb::task_arena(2).execute([&] { two = pcaFrames(points, neighbors, options); });
   CHECK(one.normal == two.normal);
   CHECK(one.tangent == two.tangent);
   CHECK(one.centroid == two.centroid);

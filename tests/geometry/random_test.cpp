@@ -73,7 +73,7 @@ TEST_CASE("Random is reproducible and streams differ", "[random]") {
   CHECK(pcflow::deriveSeed(0, 1) != pcflow::deriveSeed(1, 1));
 }
 
-TEST_CASE("Random::uniform has the moments of U[0, 1)", "[random]") {
+TEST_CASE("Random::uniform has the moments of U(0, 1)", "[random]") {
   // U[0,1): mean 1/2, variance 1/12, and Var((u - 1/2)^2) = 1/80 - 1/144 = 1/180.
   // With N = 10^6 draws the standard errors are sqrt(1/12 / N) for the mean
   // and sqrt(1/180 / N) for the mean of (u - 1/2)^2.

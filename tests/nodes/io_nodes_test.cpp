@@ -25,7 +25,7 @@ TEST_CASE("WritePoints then ReadPoints gives back every column exactly", "[nodes
 
 TEST_CASE("ReadPoints knows a file's columns before it runs", "[nodes]") {
   test::TempDir dir;
-  test::writeText(dir / "n.xyz", "0 0 0 0 0 1\n1 0 0 0 0 1\n");
+  test::writeFile(dir / "n.xyz", "0 0 0 0 0 1\n1 0 0 0 0 1\n");
   const Pipeline pipeline = loadPipelineText("pcflow: 1\nnodes:\n  r: { type: ReadPoints, params: { path: " + (dir / "n.xyz").string() + " } }\n",
                                              test::testRegistry());
   CHECK(pipeline.node("r").outputColumns.at("points") == std::vector<std::string>{"normal"});
@@ -43,7 +43,7 @@ TEST_CASE("ReadPoints reads the shared bunny with its point count", "[nodes]") {
 
 TEST_CASE("AttachColumns refuses a file with another row count", "[nodes]") {
   test::TempDir dir;
-  test::writeText(dir / "n.txt", "0 0 1\n0 0 1\n");
+  test::writeFile(dir / "n.txt", "0 0 1\n0 0 1\n");
   CHECK_THAT(test::runError("pcflow: 1\nnodes:\n  l: { type: Line, params: { n: 3 } }\n  a: { type: AttachColumns, in: { points: l }, params: { path: " +
                             (dir / "n.txt").string() + ", columns: [nx, ny, nz] } }\n"),
              Catch::Contains("has 2 rows; the cloud has 3 points"));
@@ -55,7 +55,7 @@ TEST_CASE("WriteTable writes markdown, csv or json by extension", "[nodes]") {
   for (const char* ext : {"md", "csv", "json"})
     yaml += std::string("  w") + ext + ": { type: WriteTable, in: { table: c }, params: { path: " + (dir / "sub" / (std::string("t.") + ext)).string() + " } }\n";
   test::runPipeline(yaml);
-  CHECK_THAT(test::readText(dir / "sub/t.md"), Catch::StartsWith("| column | metric   | value | evaluated"));
-  CHECK_THAT(test::readText(dir / "sub/t.csv"), Catch::StartsWith("column,metric,value,evaluated,undefined,skipped\nkmin,rmse_abs,0,200,0,0"));
-  CHECK_THAT(test::readText(dir / "sub/t.json"), Catch::Contains("\"column\": \"kmin\""));
+  CHECK_THAT(test::readFile(dir / "sub/t.md"), Catch::StartsWith("| column | metric   | value | evaluated"));
+  CHECK_THAT(test::readFile(dir / "sub/t.csv"), Catch::StartsWith("column,metric,value,evaluated,undefined,skipped\nkmin,rmse_abs,0,200,0,0"));
+  CHECK_THAT(test::readFile(dir / "sub/t.json"), Catch::Contains("\"column\": \"kmin\""));
 }

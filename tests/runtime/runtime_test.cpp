@@ -265,7 +265,15 @@ nodes:
   SECTION("binding to a node the pipeline lacks is refused") {
     RunOptions wrong;
     wrong.bindings["nope"] = options.bindings["cloud"];
-    CHECK_THROWS_WITH(runtime.run(pipeline, wrong), Catch::Contains("unknown node 'nope'"));
+    const RunResult refused = runtime.run(pipeline, wrong);
+    CHECK_FALSE(refused.ok());
+    CHECK_THAT(refused.error(), Catch::Contains("unknown node 'nope'"));
+  }
+  SECTION("a bound cloud must carry the columns its Input declares") {
+    const Pipeline declared = loadPipelineText("pcflow: 1\nnodes:\n  cloud: { type: Input, params: { columns: [normal] } }\n", testRegistry());
+    const RunResult missing = runtime.run(declared, options);
+    CHECK_FALSE(missing.ok());
+    CHECK_THAT(missing.error(), Catch::Contains("lacks the declared column 'normal'"));
   }
 }
 

@@ -36,7 +36,7 @@ struct CiScope {
 
 }  // namespace
 
-TEST_CASE("snapshots: record, then check matches; sinks are observed, not run", "[runtime][snapshot]") {
+TEST_CASE("snapshots: record, then check matches, sinks are observed, not run", "[runtime][snapshot]") {
   ::unsetenv("CI");
   test::TempDir dir;
   const Pipeline pipeline = linePipeline(1, dir / "never.ply");

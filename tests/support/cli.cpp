@@ -12,18 +12,6 @@
 
 namespace pcflow::test {
 
-std::string readText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void writeText(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-}
-
 CliResult runCli(const std::vector<std::string>& args, const CliOptions& options) {
   static int counter = 0;
   const auto base = std::filesystem::temp_directory_path() /
@@ -49,7 +37,7 @@ CliResult runCli(const std::vector<std::string>& args, const CliOptions& options
   if (options.interruptAfter || options.interruptWhenErrorContains) {
     const auto start = std::chrono::steady_clock::now();
     while (options.interruptWhenErrorContains &&
-           readText(errFile).find(*options.interruptWhenErrorContains) == std::string::npos &&
+           readFile(errFile).find(*options.interruptWhenErrorContains) == std::string::npos &&
            std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (options.interruptAfter) std::this_thread::sleep_for(*options.interruptAfter);
@@ -59,8 +47,8 @@ CliResult runCli(const std::vector<std::string>& args, const CliOptions& options
   ::waitpid(child, &status, 0);
   CliResult result;
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = readText(outFile);
-  result.err = readText(errFile);
+  result.out = readFile(outFile);
+  result.err = readFile(errFile);
   std::filesystem::remove(outFile);
   std::filesystem::remove(errFile);
   return result;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "support/files.hpp"
+
 namespace pcflow::test {
 
 struct CliResult {
@@ -24,7 +26,5 @@ struct CliOptions {
 
 CliResult runCli(const std::vector<std::string>& args, const CliOptions& options = {});
 
-std::string readText(const std::filesystem::path& file);
-void writeText(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace pcflow::test

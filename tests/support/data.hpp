@@ -1,6 +1,7 @@
 // Access to ../shared/data (the real scans) from tests, with a clean skip
 // when it is absent (a user's fresh clone has no ../shared).
 #pragma once
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pcflow/graph/registry.hpp"
+#include "support/files.hpp"
 
 namespace pcflow::test {
 
@@ -22,19 +23,5 @@ const Registry& testRegistry();
 
 int executions(const std::string& type);  // runs of that type since resetExecutions()
 void resetExecutions();
-
-// A fresh, empty folder under the system temp dir, removed at destruction.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace pcflow::test

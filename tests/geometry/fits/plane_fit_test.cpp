@@ -188,7 +188,8 @@ TEST_CASE("plane fit: collinear, identical and too few points are undefined", "[
     // rounding (1e-14 of lambda2 at most), below the 1e-10 threshold.
     std::mt19937_64 rng(4);
     std::vector<Vec3> points;
-    for (int i = 0; i < 20; ++i) points.push_back(Vec3(0.1, 0.2, 0.3) + uniform(rng) * Vec3(1, 2, 3));
+    for (int i = 0; i < 20; ++i)
+      points.push_back(Vec3(0.1, 0.2, 0.3) + uniform(rng) * Vec3(1, 2, 3));
     fitAll(fit, points[0], points);
     requireUndefined(fit);
     CHECK(fit.eigenvalues()[2] > 0);

@@ -2,7 +2,7 @@
 // PCL files are read in read_points_test.cpp).
 #include <catch2/catch.hpp>
 
-#include <dlfcn.h>
+#include <liblzf/lzf.h>
 
 #include <bit>
 #include <charconv>
@@ -19,21 +19,6 @@ using pcflow::test::TempDir;
 using pcflow::test::writeFile;
 
 namespace {
-
-using LzfCompress = unsigned int (*)(const void*, unsigned int, void*, unsigned int);
-
-// lzf_compress from liblzf. The test executable does not link liblzf (it is
-// a private dependency of libpcflow), but libpcflow needs it, so it is loaded
-// in this process already: look the function up there.
-LzfCompress lzfCompress() {
-  void* library = ::dlopen("liblzf.so.1", RTLD_NOW | RTLD_NOLOAD);
-  REQUIRE(library != nullptr);
-  void* symbol = ::dlsym(library, "lzf_compress");
-  REQUIRE(symbol != nullptr);
-  LzfCompress function = nullptr;
-  std::memcpy(&function, &symbol, sizeof function);
-  return function;
-}
 
 template <class T>
 void putLittleEndian(std::string& out, T value) {
@@ -145,7 +130,7 @@ std::string compressedPcd() {
   // Room for incompressible input: LZF grows it by at most 1/32 + a few bytes.
   std::string compressed(fieldMajor.size() * 2 + 64, '\0');
   const unsigned int size =
-      lzfCompress()(fieldMajor.data(), static_cast<unsigned int>(fieldMajor.size()),
+      lzf_compress(fieldMajor.data(), static_cast<unsigned int>(fieldMajor.size()),
                     compressed.data(), static_cast<unsigned int>(compressed.size()));
   REQUIRE(size > 0);
   compressed.resize(size);
