@@ -2,11 +2,9 @@
 // property; written to a temporary name and renamed when complete.
 #include "pcflow/geometry/io/write_points.hpp"
 
-#include <algorithm>
-
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/node_list.hpp"
-#include "pcflow/nodes/output_folder.hpp"
+#include "pcflow/nodes/output_file.hpp"
 #include "pcflow/nodes/point_table_conversion.hpp"
 
 namespace pcflow::nodes {
@@ -28,8 +26,7 @@ static void runWritePoints(NodeContext& context) {
   const std::filesystem::path path = context.text("path");
   std::string format = context.text("format");
   if (format == "auto") {
-    std::string extension = path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string extension = lowercaseExtension(path);
     format = extension == ".xyz" ? "xyz" : "ply";
   }
   const PointFormat pointFormat = format == "xyz" ? PointFormat::xyz : format == "ply_ascii" ? PointFormat::ply_ascii : PointFormat::ply;

@@ -1,10 +1,8 @@
 // WriteTable: a Table as Markdown, CSV or JSON.
-#include <algorithm>
-
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/graph/table.hpp"
 #include "pcflow/nodes/node_list.hpp"
-#include "pcflow/nodes/output_folder.hpp"
+#include "pcflow/nodes/output_file.hpp"
 
 namespace pcflow::nodes {
 
@@ -23,8 +21,7 @@ static void runWriteTable(NodeContext& context) {
   const std::filesystem::path path = context.text("path");
   std::string format = context.text("format");
   if (format == "auto") {
-    std::string extension = path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string extension = lowercaseExtension(path);
     format = extension == ".csv" ? "csv" : extension == ".json" ? "json" : "markdown";
   }
   context.throwIfCancelled();

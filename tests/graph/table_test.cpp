@@ -130,7 +130,8 @@ TEST_CASE("Table: the digest changes with any cell, header or cell kind", "[grap
   CHECK(digestValue(value) != reference);
 
   Table header = Table({"column", "metric", "values"});
-  for (const auto& row : errorsTable().rows()) header.addRow(row);
+  const Table rows = errorsTable();
+  for (const auto& row : rows.rows()) header.addRow(row);
   CHECK(digestValue(header) != reference);
 
   // the number 1000 and the text "1000" are different cells
