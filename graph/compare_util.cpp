@@ -139,7 +139,8 @@ void compareColumn(const Column& expected, const Column& actual, const std::vect
     return;
   }
   const std::size_t rows = expected.rows();
-  if (isUnitVectorColumn(expected)) {
+  // both sides: a normal that lost its unit length must fail, not pass by angle
+  if (isUnitVectorColumn(expected) && isUnitVectorColumn(actual)) {
     const auto a = expected.vec3();
     const auto b = actual.vec3();
     WorstOffenders offenders(what, " deg", toText(tolerance.angleDegrees) + " deg");

@@ -241,8 +241,12 @@ std::optional<YAML::Node> Loader::substitute(const YAML::Node& value, const Pipe
   const std::string& text = value.Scalar();
   static const std::regex reference(R"(\$\{([^}]*)\})");
   auto lookup = [&](const std::string& name) -> const PipelineParam* {
-    for (const auto& param : pipeline.params)
-      if (param.name == name) return &param;
+    for (const auto& param : pipeline.params) {
+      // A parameter without default that is not set was reported by
+      // applyOverrides; its empty value must not raise a second, misleading
+      // error here ("has no value", "is a list").
+      if (param.name == name) return param.value.empty() && !param.defaultText ? nullptr : &param;
+    }
     std::vector<std::string> names;
     for (const auto& param : pipeline.params) names.push_back(param.name);
     error(at(value), "unknown pipeline parameter '${" + name + "}'", didYouMean(name, names, "declared parameters"));
@@ -364,6 +368,7 @@ void Loader::loadWires(const YAML::Node& in, PipelineNode& node) {
       for (const auto& item : entry.second) items.push_back(item);
       if (!input->options.multiple && items.size() != 1) {
         error(at(entry.second), "input '" + port + "' of node '" + node.id + "' takes one wire, not a list");
+        node.inputs.try_emplace(port);  // written, though wrongly: no second "needs input" error
         continue;
       }
     } else {
@@ -372,6 +377,7 @@ void Loader::loadWires(const YAML::Node& in, PipelineNode& node) {
     for (const auto& item : items) {
       if (!item.IsScalar() || item.Scalar().empty()) {
         error(at(item), "a wire is written `node` or `node.port`");
+        node.inputs.try_emplace(port);  // written, though wrongly: no second "needs input" error
         continue;
       }
       Wire wire;
@@ -449,9 +455,12 @@ void Loader::loadNode(const std::string& id, const YAML::Node& idNode, const YAM
             param.name() + " is " + param.typeDescription());
   }
 
-  if (const YAML::Node in = body["in"]) loadWires(in, node);
+  const YAML::Node in = body["in"];
+  if (in) loadWires(in, node);
+  // an `in:` that is not a mapping was reported: its inputs are not also "missing"
+  const bool inputsReadable = !in || in.IsMap();
   for (const auto& input : spec.inputs())
-    if (!input.options.optional && !node.inputs.count(input.name))
+    if (inputsReadable && !input.options.optional && !node.inputs.count(input.name))
       error(node.where, "node '" + id + "' (" + spec.type() + ") needs input '" + input.name + "' (" +
                             input.typeName() + ")",
             "wire it: in: { " + input.name + ": NODE }");

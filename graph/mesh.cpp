@@ -1,6 +1,7 @@
 #include "pcflow/graph/mesh.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 #include "pcflow/geometry/kd_tree.hpp"
 
@@ -155,9 +156,13 @@ CompareReport compareValues(const Mesh& expected, const Mesh& actual, const Comp
   }
   const double diagonal = std::max((high - low).norm(), std::numeric_limits<double>::min());
   const double hausdorff = std::max(oneSidedHausdorff(a, b), oneSidedHausdorff(b, a)) / diagonal;
-  if (!(hausdorff <= tolerance.position))
-    report.fail("mesh vertices: Hausdorff distance " + std::to_string(hausdorff) + " x diagonal exceeds " +
-                std::to_string(tolerance.position));
+  if (!(hausdorff <= tolerance.position)) {
+    // %g, not std::to_string's fixed 6 decimals: at the default tolerance
+    // (1e-9) both numbers printed as "0.000000"
+    std::ostringstream line;
+    line << "mesh vertices: Hausdorff distance " << hausdorff << " x diagonal exceeds " << tolerance.position;
+    report.fail(line.str());
+  }
   return report;
 }
 

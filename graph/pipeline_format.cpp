@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 namespace pcflow {
@@ -172,11 +173,10 @@ std::string pipelineToDot(const Pipeline& pipeline) {
 }
 
 std::string pipelineToMermaid(const Pipeline& pipeline) {
-  auto idOf = [](const std::string& id) {
-    std::string out;
-    for (char c : id) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
-    return out;
-  };
+  // Mermaid ids by position: node ids may hold '-' or be Mermaid keywords (`end`)
+  std::map<std::string, std::string> ids;
+  for (std::size_t i = 0; i < pipeline.nodes.size(); ++i) ids[pipeline.nodes[i].id] = "n" + std::to_string(i);
+  auto idOf = [&](const std::string& id) { return ids.at(id); };
   auto quote = [](const std::string& text) {
     std::string out;
     for (char c : text) out += c == '"' ? std::string("#quot;") : std::string(1, c);

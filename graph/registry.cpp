@@ -1,5 +1,6 @@
 #include "pcflow/graph/registry.hpp"
 
+#include <cctype>
 #include <stdexcept>
 
 #include "pcflow/graph/frames.hpp"

@@ -61,8 +61,15 @@ static std::string readableNumber(double value) {
   return text;
 }
 
+// A cell's text inside a Markdown table row: '|' escaped, line breaks as spaces.
+static std::string markdownText(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : (c == '\n' || c == '\r') ? std::string(" ") : std::string(1, c);
+  return out;
+}
+
 static std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
@@ -87,7 +94,7 @@ std::string formatTable(const Table& table, TableFormat format) {
         auto& texts = cells.emplace_back();
         for (std::size_t c = 0; c < row.size(); ++c) {
           const double* number = std::get_if<double>(&row[c]);
-          texts.push_back(number ? readableNumber(*number) : std::get<std::string>(row[c]));
+          texts.push_back(number ? readableNumber(*number) : markdownText(std::get<std::string>(row[c])));
           widths[c] = std::max(widths[c], texts.back().size());
         }
       }

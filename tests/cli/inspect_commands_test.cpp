@@ -40,7 +40,8 @@ TEST_CASE("pcflow graph prints dot and mermaid with every node and wire", "[cli]
   CHECK_THAT(dot.out, Catch::Contains("k=16"));
   const auto mermaid = runCli({"graph", kDemo, "--format", "mermaid"});
   REQUIRE(mermaid.exitCode == 0);
-  CHECK_THAT(mermaid.out, Catch::Contains("pca -->|points -> estimate| errors"));
+  CHECK_THAT(mermaid.out, Catch::Contains("n3[\"pca<br/>PCAFrame\"]"));
+  CHECK_THAT(mermaid.out, Catch::Contains("n3 -->|points -> estimate| n4"));
 }
 
 TEST_CASE("pcflow fmt: one canonical form, --check and --in-place", "[cli]") {

@@ -68,8 +68,8 @@ TEST_CASE("loader: malformed YAML is one error at the parser's position", "[grap
   }));
   CHECK_THAT(error.message, Catch::StartsWith("invalid YAML:"));
   CHECK(error.hint == "check the indentation and the brackets near here");
-  // yaml-cpp notices the unclosed '{' where the next entry starts
-  checkAt(error, 4, 3);
+  // yaml-cpp notices the unclosed '{' at the next entry's ':'
+  checkAt(error, 4, 4);
 }
 
 TEST_CASE("loader: an unquoted ${ref} inside { } gets the quoting hint", "[graph]") {
@@ -83,7 +83,8 @@ TEST_CASE("loader: an unquoted ${ref} inside { } gets the quoting hint", "[graph
   }));
   CHECK_THAT(error.message, Catch::StartsWith("invalid YAML:"));
   CHECK(error.hint == "inside { } or [ ], quote parameter references: \"${name}\"");
-  CHECK(error.where.line == 6);
+  // yaml-cpp stops at the '{' after '$'
+  checkAt(error, 6, 62);
 }
 
 TEST_CASE("loader: duplicate keys are errors at the second occurrence, at every level", "[graph]") {
@@ -221,6 +222,48 @@ TEST_CASE("loader: an unknown node type suggests the closest registered one", "[
   checkAt(error, 4, 17);
 }
 
+TEST_CASE("loader: sections of the wrong shape say what shape they need", "[graph]") {
+  const Diagnostic body = onlyError(yaml({
+      "pcflow: 1",
+      "nodes:",
+      "  a: Source",
+  }));
+  CHECK(body.message == "node 'a' must be a mapping with a 'type'");
+  CHECK(body.hint == "e.g. a: { type: KNN, ... }");
+  checkAt(body, 3, 6);
+
+  const Diagnostic in = onlyError(yaml({
+      "pcflow: 1",
+      "nodes:",
+      "  a: { type: Source }",
+      "  e: { type: Estimate, in: a }",
+  }));
+  CHECK(in.message == "'in' of node 'e' must map input ports to nodes");
+  CHECK(in.hint == "e.g. in: { points: raw }");
+  checkAt(in, 4, 28);
+
+  const Diagnostic param = onlyError(yaml({
+      "pcflow: 1",
+      "params:",
+      "  k: 12",
+      "nodes:",
+      "  a: { type: Source }",
+  }));
+  CHECK(param.message == "pipeline parameter 'k' must be a mapping");
+  CHECK(param.hint == "write `k: { default: 12 }`");
+  checkAt(param, 3, 6);
+}
+
+TEST_CASE("loader: errors of a text pipeline carry its display name", "[graph]") {
+  LoadOptions options;
+  options.displayName = "inline.yaml";
+  const std::vector<Diagnostic> errors = loadErrors("nodes:\n  a: { type: Source }\n", registry(), options);
+  REQUIRE(errors.size() == 1);
+  CHECK(errors.front().where.text() == "inline.yaml:1:1");
+  CHECK(errors.front().text() ==
+        "inline.yaml:1:1: error: missing the version key `pcflow: 1` (hint: add `pcflow: 1` as the first line)");
+}
+
 TEST_CASE("loader: node ids must be identifiers", "[graph]") {
   const Diagnostic error = onlyError(yaml({
       "pcflow: 1",
@@ -247,7 +290,7 @@ TEST_CASE("loader: an unknown parameter suggests the closest one", "[graph]") {
                                      builtins());
   CHECK(error.message == "node type PCAFrame has no parameter 'radus'");
   CHECK(error.hint == "did you mean \"radius\"?");
-  checkAt(error, 6, 19);
+  checkAt(error, 6, 20);
 }
 
 TEST_CASE("loader: a value of the wrong type is an error at the value", "[graph]") {
@@ -346,7 +389,7 @@ TEST_CASE("loader: an unknown input port suggests the closest one", "[graph]") {
   }));
   CHECK(error.message == "node type Estimate has no input 'point'");
   CHECK(error.hint == "did you mean \"points\"?");
-  checkAt(error, 4, 31);
+  checkAt(error, 4, 30);
 }
 
 TEST_CASE("loader: a wire to an unknown node suggests the closest id", "[graph]") {
@@ -358,7 +401,7 @@ TEST_CASE("loader: a wire to an unknown node suggests the closest id", "[graph]"
   }));
   CHECK(error.message == "node 'e' reads from unknown node 'raww'");
   CHECK(error.hint == "did you mean \"raw\"?");
-  checkAt(error, 4, 39);
+  checkAt(error, 4, 38);
 }
 
 TEST_CASE("loader: a wire to an unknown port suggests the closest output", "[graph]") {
@@ -370,7 +413,7 @@ TEST_CASE("loader: a wire to an unknown port suggests the closest output", "[gra
   }));
   CHECK(error.message == "node 'raw' (Source) has no output 'point'");
   CHECK(error.hint == "did you mean \"points\"?");
-  checkAt(error, 4, 39);
+  checkAt(error, 4, 38);
 }
 
 TEST_CASE("loader: a wire to a node with several outputs must name the port", "[graph]") {
@@ -383,7 +426,7 @@ TEST_CASE("loader: a wire to a node with several outputs must name the port", "[
   }));
   CHECK(error.message == "node 'split' has several outputs; say which");
   CHECK(error.hint == "write split.points (outputs: points, neighbors)");
-  checkAt(error, 5, 39);
+  checkAt(error, 5, 38);
 
   const Pipeline named = loadPipelineText(yaml({
                                               "pcflow: 1",
@@ -412,7 +455,7 @@ TEST_CASE("loader: a wire's port is resolved when its node has one output", "[gr
   CHECK(wire.port == "points");
   CHECK(wire.written == "raw");
   CHECK(wire.where.line == 4);
-  CHECK(wire.where.column == 39);
+  CHECK(wire.where.column == 38);
 }
 
 TEST_CASE("loader: a wire between ports of different types is an error", "[graph]") {
@@ -425,7 +468,7 @@ TEST_CASE("loader: a wire between ports of different types is an error", "[graph
   }));
   CHECK(error.message ==
         "type mismatch: input 'points' of node 'e' takes a PointCloud, but 'nbrs.neighbors' is a Neighbors");
-  checkAt(error, 5, 39);
+  checkAt(error, 5, 38);
 }
 
 TEST_CASE("loader: wires into sinks and lists into single inputs are rejected", "[graph]") {
@@ -444,8 +487,18 @@ TEST_CASE("loader: wires into sinks and lists into single inputs are rejected", 
       "  raw: { type: Source }",
       "  e: { type: Estimate, in: { points: [raw, raw] } }",
   }));
+  // one error: the input is written, so it is not also "missing"
   CHECK(list.message == "input 'points' of node 'e' takes one wire, not a list");
   checkAt(list, 4, 38);
+
+  const Diagnostic item = onlyError(yaml({
+      "pcflow: 1",
+      "nodes:",
+      "  raw: { type: Source }",
+      "  m: { type: Merge, in: { clouds: [raw, { a: b }] } }",
+  }));
+  CHECK(item.message == "a wire is written `node` or `node.port`");
+  checkAt(item, 4, 41);
 }
 
 TEST_CASE("loader: a list input takes several wires in order", "[graph]") {
@@ -476,7 +529,7 @@ TEST_CASE("loader: a node needing a column fails when nothing upstream adds it",
     CHECK(error.message ==
           "input 'points' of node 'o' (Oriented) needs column 'normal', but 'raw.points' carries no columns");
     CHECK(error.hint == "estimate normals first, e.g. with a PCAFrame node");
-    checkAt(error, 4, 39);
+    checkAt(error, 4, 38);
   }
   SECTION("through pass-through nodes that add nothing") {
     const Diagnostic error = onlyError(yaml({
@@ -579,7 +632,7 @@ TEST_CASE("loader: nodes come out dependencies first, file order among independe
   CHECK(pipeline.fileOrder == std::vector<std::string>{"out", "other", "e", "raw", "last"});
 }
 
-TEST_CASE("loader: diamonds are fine; consumersOf and sinkIds follow the wires", "[graph]") {
+TEST_CASE("loader: diamonds are fine, consumersOf and sinkIds follow the wires", "[graph]") {
   const Pipeline pipeline = loadPipelineText(yaml({
                                                  "pcflow: 1",
                                                  "nodes:",
@@ -642,7 +695,7 @@ TEST_CASE("loader: ${name} inside text is spliced in", "[graph]") {
       "  k: { default: 12 }",
       "nodes:",
       "  a: { type: Source }",
-      "  out: { type: Sink, in: { points: a }, params: { label: out/${name}-k${k}.ply } }",
+      "  out: { type: Sink, in: { points: a }, params: { label: \"out/${name}-k${k}.ply\" } }",
   });
   CHECK(std::get<std::string>(loadPipelineText(text, registry()).node("out").params.at("label")) ==
         "out/run-k12.ply");
@@ -654,7 +707,7 @@ TEST_CASE("loader: ${name} inside text is spliced in", "[graph]") {
   options.overrides = {"name=[a, b]"};
   const Diagnostic list = onlyError(text, registry(), options);
   CHECK(list.message == "'${name}' is a list and cannot be spliced into text");
-  checkAt(list, 7, 51);
+  checkAt(list, 7, 58);
 }
 
 TEST_CASE("loader: an unknown ${ref} suggests a declared parameter", "[graph]") {
@@ -680,11 +733,11 @@ TEST_CASE("loader: a pipeline parameter without default must be set", "[graph]")
       "  a: { type: Source }",
       "  out: { type: Sink, in: { points: a }, params: { label: \"${label}\" } }",
   });
-  const std::vector<Diagnostic> errors = loadErrors(text, registry());
-  REQUIRE_FALSE(errors.empty());
-  CHECK(errors.front().message == "pipeline parameter 'label' has no default and is not set");
-  CHECK(errors.front().hint == "pass --set label=VALUE");
-  checkAt(errors.front(), 3, 3);
+  // one error: the reference to the unset parameter does not add another
+  const Diagnostic error = onlyError(text, registry());
+  CHECK(error.message == "pipeline parameter 'label' has no default and is not set");
+  CHECK(error.hint == "pass --set label=VALUE");
+  checkAt(error, 3, 3);
 
   LoadOptions options;
   options.overrides = {"label=given"};
@@ -791,7 +844,7 @@ TEST_CASE("loader: files are named in errors and name the pipeline", "[graph]") 
     FAIL("n: 0 loaded");
   } catch (const PipelineError& error) {
     REQUIRE(error.diagnostics().size() == 1);
-    CHECK(error.diagnostics().front().where.text() == file.string() + ":3:33");
+    CHECK(error.diagnostics().front().where.text() == file.string() + ":3:35");
   }
   {
     std::ofstream out(file);

@@ -93,7 +93,7 @@ TEST_CASE("choices accept listed values only, suggesting the closest", "[graph]"
   CHECK(parseError(kernel, scalarText("epanechnikov")).hint() == "valid values: constant, gaussian, biweight");
 }
 
-TEST_CASE("text and paths keep their text; paths must not be empty", "[graph]") {
+TEST_CASE("text and paths keep their text, paths must not be empty", "[graph]") {
   CHECK(std::get<std::string>(Param::text("label").parse(scalarText("a b"))) == "a b");
   CHECK(std::get<std::string>(Param::inputPath("path").parse(scalarText("data/in.ply"))) == "data/in.ply");
   const ParamError empty = parseError(Param::outputPath("path"), scalarText("  "));
@@ -248,7 +248,7 @@ TEST_CASE("a text default is parsed once the parameter is complete", "[graph]") 
   CHECK_THROWS_AS(outside.finalize(), std::logic_error);
 }
 
-TEST_CASE("typed defaults must match the kind; required and optional follow from them", "[graph]") {
+TEST_CASE("typed defaults must match the kind, required and optional follow from them", "[graph]") {
   CHECK_THROWS_AS(Param::integer("k").def(0.5), std::logic_error);
   CHECK_THROWS_AS(Param::boolean("b").def(std::int64_t{1}), std::logic_error);
   CHECK_THROWS_AS(Param::real("r").def(true), std::logic_error);
@@ -262,7 +262,7 @@ TEST_CASE("typed defaults must match the kind; required and optional follow from
   CHECK_FALSE(Param::integer("k").optional().required());
 }
 
-TEST_CASE("closestMatch suggests near misses only; didYouMean lists the rest", "[graph]") {
+TEST_CASE("closestMatch suggests near misses only, didYouMean lists the rest", "[graph]") {
   const std::vector<std::string> params = {"radius", "kernel", "iterations"};
   CHECK(closestMatch("radus", params) == "radius");
   CHECK(closestMatch("RADIUS", params) == "radius");  // case-insensitive distance

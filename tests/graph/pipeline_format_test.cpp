@@ -162,16 +162,22 @@ TEST_CASE("graph: dot and mermaid show every node and every wire", "[graph]") {
   CHECK_THAT(dot, Catch::StartsWith("digraph \"messy demo\" {\n"));
   CHECK_THAT(mermaid, Catch::StartsWith("flowchart LR\n"));
   std::size_t wires = 0;
+  // Mermaid ids are n<position>: node ids may hold '-' or be Mermaid keywords
+  auto mermaidId = [&](const std::string& id) {
+    for (std::size_t i = 0; i < pipeline.nodes.size(); ++i)
+      if (pipeline.nodes[i].id == id) return "n" + std::to_string(i);
+    return std::string("?");
+  };
   for (const auto& node : pipeline.nodes) {
     INFO(node.id);
     CHECK_THAT(dot, Catch::Contains("  \"" + node.id + "\" [label=\"" + node.id + "\\n" + node.spec().type()));
-    CHECK_THAT(mermaid, Catch::Contains("  " + node.id + "[\"" + node.id + "<br/>" + node.spec().type()));
+    CHECK_THAT(mermaid, Catch::Contains("  " + mermaidId(node.id) + "[\"" + node.id + "<br/>" + node.spec().type()));
     for (const auto& [port, list] : node.inputs)
       for (const auto& wire : list) {
         ++wires;
         const std::string label = wire.port == port ? port : wire.port + " -> " + port;
         CHECK_THAT(dot, Catch::Contains("  \"" + wire.node + "\" -> \"" + node.id + "\" [label=\"" + label + "\"];"));
-        CHECK_THAT(mermaid, Catch::Contains("  " + wire.node + " -->|" + label + "| " + node.id + "\n"));
+        CHECK_THAT(mermaid, Catch::Contains("  " + mermaidId(wire.node) + " -->|" + label + "| " + mermaidId(node.id) + "\n"));
       }
   }
   CHECK(wires == 8);

@@ -53,9 +53,9 @@ TEST_CASE("Registry: knows the built-in value types and no node types at first",
   CHECK(registry.findValueType("Trajectory") == nullptr);
   CHECK(registry.typeNames().empty());
   CHECK(registry.find("KNN") == nullptr);
-  // one TypeInfo per type, whoever asks
+  // the registry holds the one TypeInfo of each type
   CHECK(registry.findValueType("PointCloud") == &typeOf<PointCloud>());
-  CHECK(&typeOf<Mesh>() == &typeOf<Mesh>());
+  CHECK(registry.findValueType("Mesh") == &typeOf<Mesh>());
 }
 
 TEST_CASE("Registry: node types are found by name and listed sorted", "[graph]") {

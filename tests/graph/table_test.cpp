@@ -38,7 +38,7 @@ Table readBack(const std::string& bytes) {
 
 }  // namespace
 
-TEST_CASE("Table: rows must match the header; cells are found by column name", "[graph]") {
+TEST_CASE("Table: rows must match the header, cells are found by column name", "[graph]") {
   Table table = errorsTable();
   CHECK_THROWS_WITH(table.addRow({1.0}), "table row has 1 cells; the header has 3");
   CHECK(table.number(0, "value") == 1.25);
@@ -64,7 +64,7 @@ TEST_CASE("Table markdown: every column padded to its widest cell, numbers reada
   CHECK(formatTable(narrow, TableFormat::markdown) == "| a   |\n|-----|\n| 2   |\n");
 }
 
-TEST_CASE("Table CSV: commas, quotes and newlines are quoted; numbers exact", "[graph]") {
+TEST_CASE("Table CSV: commas, quotes and newlines are quoted, numbers exact", "[graph]") {
   Table table({"name", "note, with comma", "value"});
   table.addRow({std::string("plain"), std::string("say \"hi\""), 0.1});
   table.addRow({std::string("a,b"), std::string("two\nlines"), 1e20});

@@ -230,7 +230,7 @@ TEST_CASE("Frames: truncated or inconsistent bytes throw CorruptData", "[graph]"
   CHECK_THROWS_WITH(readBack<Frames>(bytesOf(shortStatus)), "frame status has a different length");
 }
 
-TEST_CASE("Frames compare: normals by angle, sign-free when asked; centroids and status", "[graph]") {
+TEST_CASE("Frames compare: normals by angle, sign-free when asked, centroids and status", "[graph]") {
   const Frames expected = twoFrames();
   Frames flipped = expected;
   flipped.normal[0] = -flipped.normal[0];
@@ -361,7 +361,7 @@ TEST_CASE("Mesh compare: counts first, then the vertices' Hausdorff distance", "
   const Mesh moved = Mesh::fromArrays(vertices, expected.triangles());
   const CompareReport strict = compareValues(expected, moved, {});
   REQUIRE(strict.differences.size() == 1);
-  CHECK_THAT(strict.differences[0], Catch::StartsWith("mesh vertices: Hausdorff distance 0.001768"));
+  CHECK(strict.differences[0] == "mesh vertices: Hausdorff distance 0.00176777 x diagonal exceeds 1e-09");
   CompareTolerance loose;
   loose.position = 2e-3;
   CHECK(compareValues(expected, moved, loose).equal);
