@@ -7,9 +7,18 @@
 #include <string>
 
 #include "pcflow/geometry/io/format_error.hpp"
+#include "pcflow/geometry/io/read_options.hpp"
 #include "support/files.hpp"
 
 namespace pcflow::test {
+
+// Writes `text` to dir/name and reads it back with `read` (readPly, readOff...).
+template <class Reader>
+auto readWritten(const TempDir& dir, const std::string& name, const std::string& text, Reader read,
+                 const ReadOptions& options = {}) {
+  writeFile(dir / name, text);
+  return read(dir / name, options);
+}
 
 // The FormatError `call` throws; the test fails when it throws nothing.
 template <class Call>

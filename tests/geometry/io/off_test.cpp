@@ -13,16 +13,10 @@ using pcflow::test::writeFile;
 
 namespace {
 
-PointTable readOffText(const TempDir& dir, const std::string& text) {
-  const auto file = dir / "mesh.off";
-  writeFile(file, text);
-  return readOff(file);
-}
+PointTable readOffText(const TempDir& dir, const std::string& text) { return test::readWritten(dir, "mesh.off", text, readOff); }
 
 PointTable readObjText(const TempDir& dir, const std::string& text) {
-  const auto file = dir / "mesh.obj";
-  writeFile(file, text);
-  return readObjVertices(file);
+  return test::readWritten(dir, "mesh.obj", text, readObjVertices);
 }
 
 }  // namespace

@@ -138,11 +138,7 @@ void checkBinaryPly(const PointTable& table) {
   CHECK_THAT(table.warnings[0], Contains("vlist"));
 }
 
-PointTable readPlyText(const TempDir& dir, const std::string& text) {
-  const auto file = dir / "test.ply";
-  writeFile(file, text);
-  return readPly(file);
-}
+PointTable readPlyText(const TempDir& dir, const std::string& text) { return test::readWritten(dir, "test.ply", text, readPly); }
 
 }  // namespace
 

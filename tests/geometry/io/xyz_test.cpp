@@ -19,9 +19,7 @@ using pcflow::test::writeFile;
 namespace {
 
 PointTable readXyzText(const TempDir& dir, const std::string& text, const ReadOptions& options = {}) {
-  const auto file = dir / "points.xyz";
-  writeFile(file, text);
-  return readXyz(file, options);
+  return test::readWritten(dir, "points.xyz", text, readXyz, options);
 }
 
 }  // namespace
