@@ -124,7 +124,8 @@ TEST_CASE("every example in README.md and docs/ runs", "[docs]") {
           std::vector<std::string> args;
           std::istringstream words(command);
           for (std::string word; words >> word;) args.push_back(word);
-          last = test::runCli(args, {.cwd = work.path()});
+          // the default cache folder, kept out of the user's home
+          last = test::runCli(args, {.cwd = work.path(), .env = {"XDG_CACHE_HOME=" + (work / "xdg-cache").string()}});
           INFO("$ pcflow " << command << "\n" << last->out << last->err);
           CHECK(last->exitCode == expected);
         }
