@@ -1,6 +1,7 @@
 #include "pcflow/geometry/io/off.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <optional>
 #include <string_view>
 
@@ -61,7 +62,7 @@ PointTable readOff(const std::filesystem::path& file, const ReadOptions& options
   if (scanner.atLineEnd() && !scanner.nextDataLine(kComment))
     throw FormatError(name, "the OFF file ends before its vertex and face counts");
   const std::size_t vertexCount = scanner.count("vertex count");
-  scanner.count("face count");
+  const std::size_t faceCount = scanner.count("face count");
 
   const std::size_t fixedValues = variant.normals ? 6 : 3;
   std::size_t colorValues = 0;  // 3 or 4 (r g b [a]), from the first vertex line
@@ -91,6 +92,18 @@ PointTable readOff(const std::filesystem::path& file, const ReadOptions& options
   }
   PointTable table = builder ? builder->take(vertexCount)
                              : TableBuilder(namedLayout(offFieldNames(variant, 0), name), 0).take(0);
+  // faces: "n i0 ... i(n-1)", maybe followed by a colour
+  std::vector<Index> corners;
+  for (std::size_t f = 0; f < faceCount; ++f) {
+    if (!scanner.nextDataLine(kComment))
+      throw FormatError(name, "expected " + std::to_string(faceCount) + " faces, the file ends after " + std::to_string(f));
+    const std::size_t size = scanner.count("face size");
+    corners.clear();
+    for (std::size_t c = 0; c < size; ++c) {
+      corners.push_back(static_cast<Index>(std::min<std::size_t>(scanner.count("vertex index"), 0xffffffffu)));
+    }
+    table.addFace(corners);
+  }
   checkFiniteCoordinates(table, file, options);
   return table;
 }
@@ -116,6 +129,23 @@ PointTable readObjVertices(const std::filesystem::path& file, const ReadOptions&
     std::string_view keyword;
     scanner.token(keyword);
     const bool isVertex = keyword == "v";
+    if (keyword == "f") {
+      // "f 1 2 3", "f 1/1 2/2 3/3", "f 1//1 ..."; 1-based, negative = from the end so far
+      std::vector<Index> corners;
+      for (std::string_view token; scanner.token(token);) {
+        const std::string_view index = token.substr(0, token.find('/'));
+        long long value = 0;
+        const auto [end, error] = std::from_chars(index.data(), index.data() + index.size(), value);
+        const long long count = static_cast<long long>(table.positions.size());
+        const long long resolved = value < 0 ? count + value : value - 1;
+        if (error != std::errc() || end != index.data() + index.size() || value == 0 || resolved < 0 || resolved >= count)
+          scanner.fail("bad vertex reference '" + std::string(token) + "' in an 'f' line");
+        corners.push_back(static_cast<Index>(resolved));
+      }
+      if (corners.size() < 3) scanner.fail("an 'f' line needs at least 3 vertices");
+      table.addFace(corners);
+      continue;
+    }
     if (!isVertex && keyword != "vn") continue;
     row.clear();
     double value = 0;

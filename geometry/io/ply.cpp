@@ -185,9 +185,21 @@ std::size_t listLength(double count, TextScanner& scanner) {
   return static_cast<std::size_t>(count);
 }
 
+// The face element's corner list: `vertex_indices` (or the older `vertex_index`).
+bool isFaceCorners(const PlyElement& element, const PlyProperty& property) {
+  return element.name == "face" && property.isList && (property.name == "vertex_indices" || property.name == "vertex_index");
+}
+
+Index cornerIndex(double value, const std::string& file, std::size_t face) {
+  if (!(value >= 0) || value != std::floor(value) || value > 4e9)
+    throw FormatError(file, "face " + std::to_string(face) + " has a bad vertex index " + std::to_string(value));
+  return static_cast<Index>(value);
+}
+
 void readAscii(std::string_view text, const PlyHeader& header, const PlyElement& vertex,
-               TableBuilder& builder, const std::string& file) {
+               TableBuilder& builder, PointTable& faces, const std::string& file) {
   TextScanner scanner(text, file, header.dataOffset, header.lineCount);
+  std::vector<Index> corners;
   for (const PlyElement& element : header.elements) {
     if (element.properties.empty()) continue;  // its records are empty lines
     const bool isVertex = &element == &vertex;
@@ -202,8 +214,13 @@ void readAscii(std::string_view text, const PlyHeader& header, const PlyElement&
         if (!scanner.number(value)) tooFew();
         if (element.properties[p].isList) {
           const std::size_t length = listLength(value, scanner);
-          for (std::size_t item = 0; item < length; ++item)
+          const bool keep = isFaceCorners(element, element.properties[p]);
+          corners.clear();
+          for (std::size_t item = 0; item < length; ++item) {
             if (!scanner.number(value)) tooFew();
+            if (keep) corners.push_back(cornerIndex(value, file, i));
+          }
+          if (keep) faces.addFace(corners);
         } else if (isVertex) {
           builder.set(i, p, value);
         }
@@ -222,7 +239,9 @@ void readAscii(std::string_view text, const PlyHeader& header, const PlyElement&
 }
 
 void readBinary(std::string_view text, const PlyHeader& header, const PlyElement& vertex,
-                TableBuilder& builder, const std::string& file, std::vector<std::string>& warnings) {
+                TableBuilder& builder, PointTable& faces, const std::string& file,
+                std::vector<std::string>& warnings) {
+  std::vector<Index> corners;
   const bool fileLittle = header.format == PlyFormat::binaryLittleEndian;
   const bool swapBytes = fileLittle != (std::endian::native == std::endian::little);
   const char* cursor = text.data() + header.dataOffset;
@@ -262,6 +281,13 @@ void readBinary(std::string_view text, const PlyHeader& header, const PlyElement
                                         std::to_string(i));
           const std::size_t bytes = static_cast<std::size_t>(count) * scalarSize(property.type);
           if (left() < bytes) throw FormatError(file, truncatedMessage(element, i));
+          if (isFaceCorners(element, property)) {
+            corners.clear();
+            for (std::size_t item = 0; item < static_cast<std::size_t>(count); ++item)
+              corners.push_back(cornerIndex(loadScalar(property.type, cursor + item * scalarSize(property.type), swapBytes),
+                                            file, i));
+            faces.addFace(corners);
+          }
           cursor += bytes;
         } else {
           const std::size_t size = scalarSize(property.type);
@@ -378,12 +404,15 @@ PointTable readPly(const std::filesystem::path& file, const ReadOptions& options
   // vertexCapacity relies on.
   ColumnLayout layout = vertexLayout(vertex, name, &warnings);
   TableBuilder builder(std::move(layout), vertexCapacity(header, vertex, bytes.size()));
+  PointTable faces;
   if (header.format == PlyFormat::ascii)
-    readAscii(bytes, header, vertex, builder, name);
+    readAscii(bytes, header, vertex, builder, faces, name);
   else
-    readBinary(bytes, header, vertex, builder, name, warnings);
+    readBinary(bytes, header, vertex, builder, faces, name, warnings);
   PointTable table = builder.take(vertex.count);
   table.warnings = std::move(warnings);
+  table.faceOffsets = std::move(faces.faceOffsets);
+  table.faceIndices = std::move(faces.faceIndices);
   checkFiniteCoordinates(table, file, options);
   return table;
 }

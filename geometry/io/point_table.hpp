@@ -22,6 +22,18 @@ struct PointTable {
   std::vector<Vec3> positions;
   std::vector<ColumnData> columns;
   std::vector<std::string> warnings;  // things skipped or repaired while reading
+  // The file's polygons, when it has faces (a PLY `face` element, OFF faces,
+  // OBJ `f` lines): polygon f is faceIndices[faceOffsets[f] .. faceOffsets[f + 1]),
+  // 0-based point indices. Both empty for a plain cloud.
+  std::vector<std::size_t> faceOffsets;
+  std::vector<Index> faceIndices;
+
+  std::size_t faceCount() const { return faceOffsets.empty() ? 0 : faceOffsets.size() - 1; }
+  void addFace(const std::vector<Index>& corners) {
+    if (faceOffsets.empty()) faceOffsets.push_back(0);
+    faceIndices.insert(faceIndices.end(), corners.begin(), corners.end());
+    faceOffsets.push_back(faceIndices.size());
+  }
 
   const ColumnData* find(const std::string& name) const {
     for (const auto& column : columns)

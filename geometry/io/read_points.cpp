@@ -128,8 +128,31 @@ FileHead readFileHead(const std::filesystem::path& file, std::size_t maxBytes) {
   return head;
 }
 
+// Faces whose corners are not all points of the file are dropped, with a
+// warning: a point reader should not fail on faces it does not need.
+static void dropBrokenFaces(PointTable& table) {
+  const std::size_t pointCount = table.positions.size();
+  PointTable kept;
+  std::vector<Index> corners;
+  std::size_t broken = 0;
+  for (std::size_t f = 0; f < table.faceCount(); ++f) {
+    corners.assign(table.faceIndices.begin() + static_cast<std::ptrdiff_t>(table.faceOffsets[f]),
+                   table.faceIndices.begin() + static_cast<std::ptrdiff_t>(table.faceOffsets[f + 1]));
+    if (corners.size() < 3 || std::any_of(corners.begin(), corners.end(), [&](Index c) { return c >= pointCount; }))
+      ++broken;
+    else
+      kept.addFace(corners);
+  }
+  if (!broken) return;
+  table.faceOffsets = std::move(kept.faceOffsets);
+  table.faceIndices = std::move(kept.faceIndices);
+  table.warnings.push_back("dropped " + std::to_string(broken) + " face" + (broken == 1 ? "" : "s") +
+                           " with fewer than 3 corners or corners that are not vertices of the file");
+}
+
 void checkFiniteCoordinates(PointTable& table, const std::filesystem::path& file,
                             const ReadOptions& options) {
+  dropBrokenFaces(table);
   const std::size_t pointCount = table.positions.size();
   std::size_t invalidCount = 0;
   std::size_t firstInvalid = 0;
@@ -163,6 +186,24 @@ void checkFiniteCoordinates(PointTable& table, const std::filesystem::path& file
       ++out;
     }
     column.values.resize(kept * width);
+  }
+  if (table.faceCount() > 0) {
+    // renumber the corners; a face touching a dropped point goes with it
+    std::vector<std::size_t> newIndex(pointCount);
+    for (std::size_t i = 0, next = 0; i < pointCount; ++i) newIndex[i] = keep[i] ? next++ : pointCount;
+    PointTable faces;
+    std::vector<Index> corners;
+    for (std::size_t f = 0; f < table.faceCount(); ++f) {
+      corners.clear();
+      for (std::size_t c = table.faceOffsets[f]; c < table.faceOffsets[f + 1]; ++c) {
+        const Index corner = table.faceIndices[c];
+        if (newIndex[corner] == pointCount) break;
+        corners.push_back(static_cast<Index>(newIndex[corner]));
+      }
+      if (corners.size() == table.faceOffsets[f + 1] - table.faceOffsets[f]) faces.addFace(corners);
+    }
+    table.faceOffsets = std::move(faces.faceOffsets);
+    table.faceIndices = std::move(faces.faceIndices);
   }
   table.warnings.push_back("dropped " + std::to_string(invalidCount) + " point" +
                            (invalidCount == 1 ? "" : "s") + " with non-finite coordinates");

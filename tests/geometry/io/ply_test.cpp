@@ -60,11 +60,11 @@ std::string binaryPly(bool bigEndian) {
                     "element range_grid 3\n"
                     "property list uchar int vertex_indices\n"
                     "end_header\n";
-  // face 0: 3 indices, face 1: 4 indices
+  // face 0: 3 indices, face 1: 4 indices (of the 2 vertices)
   put<std::uint8_t>(ply, 3, bigEndian);
-  for (std::int32_t i : {0, 1, 2}) put(ply, i, bigEndian);
+  for (std::int32_t i : {0, 1, 1}) put(ply, i, bigEndian);
   put<std::uint8_t>(ply, 4, bigEndian);
-  for (std::int32_t i : {0, 1, 2, 3}) put(ply, i, bigEndian);
+  for (std::int32_t i : {1, 0, 1, 0}) put(ply, i, bigEndian);
   // vertex 0
   put(ply, 1.5f, bigEndian);
   put(ply, 0.1, bigEndian);

@@ -1,0 +1,28 @@
+// Triangle meshes from point files that carry faces (PLY, OFF, OBJ), as
+// plain arrays: the same readers as readPoints, so vertices keep the file's
+// order and count.
+#pragma once
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+struct TriangleMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<Index, 3>> triangles;  // polygons are fanned into triangles
+  std::vector<std::string> warnings;            // faces dropped as non-manifold, ...
+};
+
+// Whether the file has faces (a PLY `face` element, OFF faces, OBJ `f` lines).
+bool fileHasFaces(const std::filesystem::path& file);
+
+// Polygons fanned into triangles; triangles with a repeated corner are
+// dropped with a warning. FormatError when the file cannot be read or has no
+// faces.
+TriangleMesh readMesh(const std::filesystem::path& file);
+
+}  // namespace pcflow
