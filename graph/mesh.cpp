@@ -1,6 +1,7 @@
 #include "pcflow/graph/mesh.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <sstream>
 
 #include "pcflow/geometry/kd_tree.hpp"
@@ -14,7 +15,11 @@ Mesh::Mesh(TriMesh mesh, std::vector<Index> origin) : mesh_(std::move(mesh)), or
 }
 
 Mesh Mesh::fromArrays(const std::vector<Vec3>& vertices, const std::vector<std::array<Index, 3>>& triangles,
-                      std::vector<Index> origin) {
+                      std::vector<Index> origin, NonManifold policy, std::size_t* duplicated) {
+  // pcflow reports rejected faces itself; OpenMesh's own log would print one
+  // line per face to stderr
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { omerr().disable(); });
   TriMesh mesh;
   std::vector<TriMesh::VertexHandle> handles;
   handles.reserve(vertices.size());
@@ -28,6 +33,19 @@ Mesh Mesh::fromArrays(const std::vector<Vec3>& vertices, const std::vector<std::
       throw std::invalid_argument("triangle (" + std::to_string(triangle[0]) + ", " + std::to_string(triangle[1]) +
                                   ", " + std::to_string(triangle[2]) + ") repeats a vertex");
     const auto face = mesh.add_face(handles[triangle[0]], handles[triangle[1]], handles[triangle[2]]);
+    if (!face.is_valid() && policy == NonManifold::duplicateVertices) {
+      if (origin.empty())
+        for (std::size_t i = 0; i < vertices.size(); ++i) origin.push_back(static_cast<Index>(i));
+      std::array<TriMesh::VertexHandle, 3> copies;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const Vec3& v = vertices[triangle[c]];
+        copies[c] = mesh.add_vertex(TriMesh::Point(v.x(), v.y(), v.z()));
+        origin.push_back(origin[triangle[c]]);
+      }
+      mesh.add_face(copies[0], copies[1], copies[2]);  // an isolated triangle: always valid
+      if (duplicated) ++*duplicated;
+      continue;
+    }
     if (!face.is_valid())
       throw std::invalid_argument("triangle (" + std::to_string(triangle[0]) + ", " + std::to_string(triangle[1]) +
                                   ", " + std::to_string(triangle[2]) + ") would make the mesh non-manifold");

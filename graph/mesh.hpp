@@ -21,9 +21,16 @@ class Mesh {
   Mesh() = default;
   // `origin` is empty, or has one raw-cloud index per vertex.
   explicit Mesh(TriMesh mesh, std::vector<Index> origin = {});
+  // What fromArrays does with a triangle that would make the mesh
+  // non-manifold (a third face on an edge, an orientation flipped against a
+  // neighbour): reject it (std::invalid_argument), or keep it on copies of
+  // its three vertices (as OpenMesh's own readers do), counted in *duplicated;
+  // `origin` then maps every vertex, copies included, to its source index.
+  enum class NonManifold { reject, duplicateVertices };
   // From plain arrays: vertices and triangles (vertex indices).
   static Mesh fromArrays(const std::vector<Vec3>& vertices, const std::vector<std::array<Index, 3>>& triangles,
-                         std::vector<Index> origin = {});
+                         std::vector<Index> origin = {}, NonManifold policy = NonManifold::reject,
+                         std::size_t* duplicated = nullptr);
 
   const TriMesh& triMesh() const { return mesh_; }
   const std::vector<Index>& origin() const { return origin_; }

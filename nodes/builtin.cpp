@@ -7,6 +7,7 @@ namespace pcflow {
 void registerBuiltinNodes(Registry& registry) {
   nodes::addInput(registry);
   nodes::addReadPoints(registry);
+  nodes::addReadMesh(registry);
   nodes::addAttachColumns(registry);
   nodes::addSample(registry);
   nodes::addAddNoise(registry);

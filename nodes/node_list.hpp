@@ -7,6 +7,7 @@ namespace pcflow::nodes {
 
 void addInput(Registry& registry);
 void addReadPoints(Registry& registry);
+void addReadMesh(Registry& registry);
 void addAttachColumns(Registry& registry);
 void addSample(Registry& registry);
 void addAddNoise(Registry& registry);

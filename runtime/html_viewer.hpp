@@ -39,7 +39,8 @@ struct ViewerOptions {
   // 10,000,000 points".
   std::size_t pointBudget = 2'000'000;
   std::string title = {};  // empty: the layer names
-  char upAxis = 'z';       // 'x', 'y' or 'z': the initial "up" of the orbit camera
+  char upAxis = 'z';       // 'x', 'y' or 'z': the "up" of the orbit camera
+  std::string colorBy = {};  // the column shown first ("colour by"); empty or unknown: none
 };
 
 // The whole page: the viewer's script and style inline, the data as base64
@@ -57,10 +58,12 @@ struct ViewerOptions {
 // The page reports its outcome in <div id="pcflow-status" data-state=...>:
 // "ready" once the first frame is drawn, "error" (with the message, also shown
 // in the page) on any exception or when WebGL is unavailable. The query
-// `?webgl=0` makes it behave as if WebGL were unavailable.
+// `?webgl=0` makes it behave as if WebGL were unavailable; `?color=NAME`
+// overrides options.colorBy.
 //
 // Throws std::invalid_argument for a triangle index outside its layer, a
-// column whose size is not width * positions, or a width below 1.
+// column whose size is not width * positions, a width below 1, or an upAxis
+// other than x, y, z.
 std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptions& options = {});
 
 // A point file's table as a layer: its positions and every column.
