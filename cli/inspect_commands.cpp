@@ -9,6 +9,10 @@
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/graph/pipeline_format.hpp"
 #include "pcflow/graph/schema_docs.hpp"
+#include "pcflow/runtime/disk_cache.hpp"
+#include "pcflow/runtime/progress_printers.hpp"
+#include "pcflow/runtime/run_history.hpp"
+#include "graphviz.hpp"
 
 namespace pcflow::cli {
 
@@ -89,21 +93,60 @@ Command addDescribeCommand(CLI::App& app) {
   };
 }
 
+// --explain colours: what the last run did with each node
+static NodeDecoration decorationOf(const NodeRecord& record) {
+  const char* fill = isCacheHit(record.outcome)                ? "#c8e6c9"   // green: from the cache
+                     : record.outcome == NodeOutcome::failed    ? "#ffcdd2"   // red
+                     : record.outcome == NodeOutcome::notRun ||
+                           record.outcome == NodeOutcome::cancelled ? "#eeeeee"  // grey
+                                                                : "#ffe0b2";  // orange: computed
+  return {fill, std::string(outcomeName(record.outcome)) + ", " + formatSeconds(record.seconds)};
+}
+
 Command addGraphCommand(CLI::App& app) {
   struct Args {
     std::string pipeline;
     std::string format = "dot";
+    std::string output;
+    std::string cacheDir;
+    bool explain = false;
     std::vector<std::string> overrides;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* command = app.add_subcommand("graph", "Print the pipeline's DAG as Graphviz dot or Mermaid");
+  CLI::App* command = app.add_subcommand("graph", "Draw the pipeline's DAG: dot, mermaid, or svg/png through Graphviz");
   command->add_option("pipeline", args->pipeline, "the pipeline YAML file")->required();
-  command->add_option("--format", args->format, "dot or mermaid")->check(CLI::IsMember({"dot", "mermaid"}));
-  command->add_option("--set", args->overrides, "override NAME=VALUE or NODE.PARAM=VALUE")->take_all();
+  command->add_option("--format", args->format, "dot, mermaid, svg or png")->check(CLI::IsMember({"dot", "mermaid", "svg", "png"}));
+  command->add_option("--output,-o", args->output, "write to this file (default: standard output)");
+  command->add_flag("--explain", args->explain, "colour the nodes by what the last `pcflow run` of this pipeline did, with times");
+  command->add_option("--cache-dir", args->cacheDir, "where that run was recorded (default: $XDG_CACHE_HOME/pcflow)");
+  command->add_option("--set", args->overrides, "override NAME=VALUE or NODE.PARAM=VALUE (as in that run)")->take_all();
   return [args] {
     auto pipeline = loadOrReport(args->pipeline, args->overrides);
     if (!pipeline) return int(kInvalid);
-    std::cout << (args->format == "mermaid" ? pipelineToMermaid(*pipeline) : pipelineToDot(*pipeline));
+    std::map<std::string, NodeDecoration> decorations;
+    if (args->explain) {
+      const std::filesystem::path root = args->cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args->cacheDir);
+      const auto records = loadRunHistory(runHistoryPath(root, args->pipeline, args->overrides));
+      if (!records) {
+        std::cerr << "graph --explain: no recorded run of " << args->pipeline
+                  << " with these --set values; run `pcflow run` first\n";
+        return int(kRuntimeError);
+      }
+      for (const auto& record : *records) decorations[record.id] = decorationOf(record);
+    }
+    if (args->format == "mermaid" && args->explain) {
+      std::cerr << "graph --explain: use --format dot, svg or png\n";
+      return int(kInvalid);
+    }
+    std::string text = args->format == "mermaid" ? pipelineToMermaid(*pipeline) : pipelineToDot(*pipeline, decorations);
+    if (args->format == "svg" || args->format == "png") text = runGraphviz(text, args->format);
+    if (args->output.empty()) {
+      std::cout << text;
+    } else {
+      AtomicFile out(args->output);
+      out.stream() << text;
+      out.commit();
+    }
     return int(kOk);
   };
 }

@@ -12,6 +12,7 @@
 #include "pcflow/nodes/point_table_conversion.hpp"
 #include "pcflow/runtime/disk_cache.hpp"
 #include "pcflow/runtime/progress_printers.hpp"
+#include "pcflow/runtime/run_history.hpp"
 #include "pcflow/runtime/runtime.hpp"
 #include "run_report.hpp"
 
@@ -95,6 +96,12 @@ int run(const RunArgs& args) {
   gRuntime = nullptr;
 
   if (!progress) printWarnings(result, std::cerr);
+  try {
+    const std::filesystem::path root = args.cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args.cacheDir);
+    saveRunHistory(runHistoryPath(root, args.pipeline, args.overrides), result.records());
+  } catch (const std::exception& e) {
+    std::cerr << "warning: the run's record for `pcflow graph --explain` was not saved: " << e.what() << '\n';
+  }
   if (result.cancelled()) {
     std::cerr << "pcflow: interrupted; no output was left half-written\n";
     return kInterrupted;

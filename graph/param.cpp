@@ -35,6 +35,7 @@ const char* unitName(LengthUnit unit) {
     case LengthUnit::spacing: return "spacing";
     case LengthUnit::diagonal: return "diagonal";
     case LengthUnit::automatic: return "auto";
+    case LengthUnit::pixels: return "pixels";
   }
   return "";
 }
@@ -87,6 +88,7 @@ std::string Length::text() const {
     case LengthUnit::spacing: return formatNumber(value) + " spacing";
     case LengthUnit::diagonal: return formatNumber(value) + " diagonal";
     case LengthUnit::automatic: return "auto";
+    case LengthUnit::pixels: return formatNumber(value) + " pixels";
   }
   return {};
 }
@@ -161,6 +163,12 @@ Param& Param::min(double value) { min_ = value; return *this; }
 Param& Param::max(double value) { max_ = value; return *this; }
 Param& Param::above(double value) { above_ = value; return *this; }
 Param& Param::size(std::size_t count) { size_ = count; return *this; }
+Param& Param::preset(std::string name, std::vector<double> values) {
+  if (kind_ != ParamKind::reals) throw schemaError(name_, "only lists of reals take presets");
+  presets_.emplace_back(std::move(name), std::move(values));
+  return *this;
+}
+
 Param& Param::allowAuto(std::string meaning) {
   if (kind_ != ParamKind::length) throw schemaError(name_, "only lengths take auto");
   autoMeaning_ = std::move(meaning);
@@ -190,12 +198,16 @@ std::string Param::typeDescription() const {
     case ParamKind::inputPath: return "path (read)";
     case ParamKind::outputPath: return "path (written)";
     case ParamKind::length: {
-      std::string bare = bareUnit_ == LengthUnit::diagonal ? "N (x diagonal)" : "N";
+      std::string bare = bareUnit_ == LengthUnit::diagonal ? "N (x diagonal)" : bareUnit_ == LengthUnit::pixels ? "N (pixels)" : "N";
       return "length" + range + " (" + bare + " | N spacing | N diagonal" +
-             (bareUnit_ == LengthUnit::diagonal ? " | N absolute" : "") +
+             (bareUnit_ != LengthUnit::absolute ? " | N absolute" : "") +
              (autoAllowed() ? " | auto" : "") + ")";
     }
-    case ParamKind::reals: return "list" + items + " of reals" + range;
+    case ParamKind::reals: {
+      std::string names;
+      for (const auto& preset : presets_) names += " | " + preset.first;
+      return "list" + items + " of reals" + range + names;
+    }
     case ParamKind::integers: return "list" + items + " of integers" + range;
     case ParamKind::texts: return "list" + items + " of texts";
   }
@@ -231,12 +243,18 @@ ParamValue Param::parse(const ParamText& written) const {
   const bool isList = kind_ == ParamKind::reals || kind_ == ParamKind::integers || kind_ == ParamKind::texts;
   if (written.isList && !isList)
     throw ParamError("expected a single value, got a list", "'" + name_ + "' is " + typeDescription());
+  if (isList && !written.isList)
+    for (const auto& [name, values] : presets_)
+      if (trim(written.scalar) == name) return values;
   if (isList) {
     // a single scalar is a list of one
     std::vector<std::string> items = written.isList ? written.items : std::vector<std::string>{written.scalar};
-    if (size_ && items.size() != *size_)
+    if (size_ && items.size() != *size_) {
+      std::string names;
+      for (const auto& preset : presets_) names += (names.empty() ? "" : ", ") + preset.first;
       throw ParamError("expected " + std::to_string(*size_) + " items, got " + std::to_string(items.size()),
-                       "'" + name_ + "' is " + typeDescription());
+                       "'" + name_ + "' is " + typeDescription() + (names.empty() ? "" : ", or one of " + names));
+    }
     if (kind_ == ParamKind::texts) return items;
     if (kind_ == ParamKind::reals) {
       std::vector<double> values;
@@ -280,7 +298,8 @@ ParamValue Param::parse(const ParamText& written) const {
       const std::string number = text.substr(0, space);
       const std::string unit = space == std::string::npos ? "" : trim(text.substr(space));
       LengthUnit parsedUnit = bareUnit_;
-      if (unit == "spacing") parsedUnit = LengthUnit::spacing;
+      if (unit == "pixels" && bareUnit_ == LengthUnit::pixels) parsedUnit = LengthUnit::pixels;
+      else if (unit == "spacing") parsedUnit = LengthUnit::spacing;
       else if (unit == "diagonal") parsedUnit = LengthUnit::diagonal;
       else if (unit == "absolute") parsedUnit = LengthUnit::absolute;
       else if (!unit.empty())

@@ -19,7 +19,9 @@ enum class ParamKind { integer, real, boolean, choice, text, inputPath, outputPa
 // How a length is given: an absolute value, a multiple of the cloud's mean
 // spacing ("2 spacing"), a fraction of its bounding-box diagonal
 // ("0.01 diagonal"), or `auto` (the node's own rule).
-enum class LengthUnit { absolute, spacing, diagonal, automatic };
+// `pixels` is only ever a bare unit (Render's splat size: "2" = 2 pixels,
+// "1 spacing" = a world radius).
+enum class LengthUnit { absolute, spacing, diagonal, automatic, pixels };
 
 struct Length {
   double value = 0;
@@ -85,6 +87,9 @@ class Param {
   Param& above(double value);      // exclusive lower bound
   Param& size(std::size_t count);  // lists: exactly this many items
   Param& allowAuto(std::string meaning);
+  // Lists of reals: names that stand for a whole list (`view: iso` for
+  // [45, 35.26]); an empty list may stand for "automatic" (`range: auto`).
+  Param& preset(std::string name, std::vector<double> values);
   Param& optional();               // may stay unset: no default, not required
   Param& doc(std::string text);
 
@@ -96,6 +101,7 @@ class Param {
   const std::string& docText() const { return doc_; }
   bool autoAllowed() const { return !autoMeaning_.empty(); }
   const std::string& autoMeaning() const { return autoMeaning_; }
+  const std::vector<std::pair<std::string, std::vector<double>>>& presets() const { return presets_; }
   LengthUnit bareUnit() const { return bareUnit_; }
 
   // "integer", "real in [0, 1]", "length (0.02 | N spacing | N diagonal | auto)" ...
@@ -123,6 +129,7 @@ class Param {
   std::optional<double> min_, max_, above_;
   std::optional<std::size_t> size_;
   std::string autoMeaning_;
+  std::vector<std::pair<std::string, std::vector<double>>> presets_;
   LengthUnit bareUnit_ = LengthUnit::absolute;
   bool optional_ = false;
   std::string doc_;

@@ -154,14 +154,19 @@ std::string escapeDot(const std::string& text) {
 
 }  // namespace
 
-std::string pipelineToDot(const Pipeline& pipeline) {
+std::string pipelineToDot(const Pipeline& pipeline, const std::map<std::string, NodeDecoration>& decorations) {
   std::ostringstream out;
   out << "digraph \"" << escapeDot(pipeline.name) << "\" {\n"
-      << "  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n";
+      << "  rankdir=LR;\n  node [shape=box, style=\"rounded,filled\", fillcolor=\"white\", fontname=\"Helvetica\"];\n";
   for (const auto& node : pipeline.nodes) {
     std::string label = node.id + "\\n" + node.spec().type();
     for (const auto& line : paramLines(node)) label += "\\n" + escapeDot(line);
-    out << "  \"" << escapeDot(node.id) << "\" [label=\"" << label << "\"];\n";
+    std::string fill;
+    if (auto decoration = decorations.find(node.id); decoration != decorations.end()) {
+      if (!decoration->second.note.empty()) label += "\\n" + escapeDot(decoration->second.note);
+      fill = ", fillcolor=\"" + escapeDot(decoration->second.fill) + "\"";
+    }
+    out << "  \"" << escapeDot(node.id) << "\" [label=\"" << label << "\"" << fill << "];\n";
   }
   for (const auto& node : pipeline.nodes)
     for (const auto& [port, wires] : node.inputs)

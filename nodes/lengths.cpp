@@ -22,6 +22,8 @@ double resolveLength(NodeContext& context, std::string_view name, const PointClo
   switch (length.unit) {
     case LengthUnit::absolute:
       return length.value;
+    case LengthUnit::pixels:
+      throw std::logic_error("parameter '" + param + "' is in pixels: the caller converts it");
     case LengthUnit::spacing: {
       const double spacing = estimateSpacing(cloud.positions());
       context.note("spacing", shortNumber(spacing));

@@ -20,15 +20,15 @@ namespace pcflow {
 // direction (normal map); other widths become one scalar per component,
 // "NAME[0]", "NAME[1]", ...
 struct ViewerColumn {
-  std::string name;
+  std::string name = {};
   int width = 1;
   std::vector<double> values = {};
 };
 
 // One cloud or mesh the user can toggle ("bunny.ply", or "raw" / "denoised").
 struct ViewerLayer {
-  std::string name;
-  std::vector<Vec3> positions;                        // must be finite to be drawn
+  std::string name = {};
+  std::vector<Vec3> positions = {};                      // must be finite to be drawn
   std::vector<std::array<Index, 3>> triangles = {};   // empty: a point cloud
   std::vector<ViewerColumn> columns = {};
 };
