@@ -1,11 +1,45 @@
 #include "cli_common.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "pcflow/nodes/builtin.hpp"
+#include "pcflow/runtime/progress_printers.hpp"
 
 namespace pcflow::cli {
+
+namespace {
+
+std::atomic<Runtime*> gRuntime{nullptr};
+
+// Ctrl-C / SIGTERM: ask the run to stop cleanly; a second signal kills.
+extern "C" void onSignal(int signal) {
+  if (Runtime* runtime = gRuntime.load()) runtime->cancel();
+  std::signal(signal, SIG_DFL);
+}
+
+}  // namespace
+
+std::unique_ptr<ProgressListener> makeProgress(const std::string& mode) {
+  if (mode == "json") return std::make_unique<JsonProgress>(std::cerr);
+  if (mode == "tty" || mode == "auto") return std::make_unique<TerminalProgress>(std::cerr, isatty(STDERR_FILENO));
+  return nullptr;
+}
+
+RunResult runInterruptibly(Runtime& runtime, const Pipeline& pipeline, const RunOptions& options) {
+  gRuntime = &runtime;
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  RunResult result = runtime.run(pipeline, options);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  gRuntime = nullptr;
+  return result;
+}
 
 const Registry& builtinRegistry() {
   static const Registry registry = [] {

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "pcflow/graph/pipeline.hpp"
+#include "pcflow/runtime/progress.hpp"
+#include "pcflow/runtime/runtime.hpp"
 
 namespace pcflow::cli {
 
@@ -19,6 +21,12 @@ const Registry& builtinRegistry();
 // Loads and validates; on failure prints every diagnostic to stderr and
 // returns nullopt (the caller exits with kInvalid).
 std::optional<Pipeline> loadOrReport(const std::string& file, const std::vector<std::string>& overrides);
+
+// "auto" (a live line on a terminal), "tty", "json" or "none" (nullptr).
+std::unique_ptr<ProgressListener> makeProgress(const std::string& mode);
+
+// Runtime::run with Ctrl-C / SIGTERM cancelling it cleanly (a second signal kills).
+RunResult runInterruptibly(Runtime& runtime, const Pipeline& pipeline, const RunOptions& options);
 
 // "512M", "2G", "1500000" -> bytes; std::invalid_argument otherwise.
 std::uintmax_t parseBytes(const std::string& text);

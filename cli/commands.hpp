@@ -18,5 +18,8 @@ Command addGraphCommand(CLI::App& app);
 Command addFmtCommand(CLI::App& app);
 Command addCacheCommand(CLI::App& app);
 Command addSnapshotCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
+Command addDocsCommand(CLI::App& app);
 
 }  // namespace pcflow::cli

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<CLI::App*, Command> commands;
   for (auto add : {addRunCommand, addValidateCommand, addNodesCommand, addDescribeCommand, addGraphCommand,
-                   addFmtCommand, addCacheCommand, addSnapshotCommand}) {
+                   addFmtCommand, addCacheCommand, addSnapshotCommand, addRenderCommand, addViewCommand, addDocsCommand}) {
     const std::size_t before = app.get_subcommands({}).size();
     Command command = add(app);
     commands[app.get_subcommands({})[before]] = std::move(command);

@@ -1,7 +1,4 @@
 // pcflow run PIPELINE: validate, schedule, cache, report.
-#include <unistd.h>
-
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -19,13 +16,6 @@
 namespace pcflow::cli {
 namespace {
 
-std::atomic<Runtime*> gRuntime{nullptr};
-
-// Ctrl-C / SIGTERM: ask the run to stop cleanly; a second signal kills.
-extern "C" void onSignal(int signal) {
-  if (Runtime* runtime = gRuntime.load()) runtime->cancel();
-  std::signal(signal, SIG_DFL);
-}
 
 struct RunArgs {
   std::string pipeline;
@@ -77,23 +67,14 @@ int run(const RunArgs& args) {
   if (!args.noCache) runtimeOptions.cacheDir = args.cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args.cacheDir);
   Runtime runtime(builtinRegistry(), runtimeOptions);
 
-  std::unique_ptr<ProgressListener> progress;
-  const bool tty = isatty(STDERR_FILENO);
-  if (args.progress == "json") progress = std::make_unique<JsonProgress>(std::cerr);
-  else if (args.progress == "tty" || args.progress == "auto") progress = std::make_unique<TerminalProgress>(std::cerr, tty);
+  const std::unique_ptr<ProgressListener> progress = makeProgress(args.progress);
   options.progress = progress.get();
   options.threads = args.threads;
   options.useCache = !args.noCache;
   // tables are printed at the end; everything else is freed once consumed
   options.keep = [](const std::string&, const std::string&, const Value& value) { return value.is<Table>(); };
 
-  gRuntime = &runtime;
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  const RunResult result = runtime.run(*pipeline, options);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  gRuntime = nullptr;
+  const RunResult result = runInterruptibly(runtime, *pipeline, options);
 
   if (!progress) printWarnings(result, std::cerr);
   try {

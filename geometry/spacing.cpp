@@ -58,6 +58,16 @@ double estimateSpacing(Positions points, const SpacingOptions& options) {
                                 " points (k neighbors plus the point itself); the cloud has " +
                                 std::to_string(n));
 
+  if (options.maxPoints > 0 && n > options.maxPoints && options.maxPoints >= k + 1) {
+    const std::size_t stride = (n + options.maxPoints - 1) / options.maxPoints;
+    std::vector<Vec3> thinned;
+    thinned.reserve(n / stride + 1);
+    for (std::size_t i = 0; i < n; i += stride) thinned.push_back(points[i]);
+    SpacingOptions full = options;
+    full.maxPoints = 0;
+    return estimateSpacing(thinned, full) *
+           std::sqrt(static_cast<double>(thinned.size()) / static_cast<double>(n));
+  }
   const std::vector<Vec3> distinct = distinctPositions(points);
   const std::size_t m = distinct.size();
   if (m < k + 1)

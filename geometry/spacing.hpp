@@ -10,6 +10,12 @@ namespace pcflow {
 struct SpacingOptions {
   int k = 6;                       // r_k: distance to the k-th neighbor (DESIGN.md: k = 6)
   std::size_t maxSamples = 20000;  // query points at most, taken with a fixed stride
+  // > 0: a cloud of n > maxPoints points is first thinned to every
+  // ceil(n / maxPoints)-th point, and the thinned cloud's s is scaled by
+  // sqrt(kept / n) (s goes as 1/sqrt(density)). An estimate for display
+  // (Render's splat size), not for lengths that must match across runs of
+  // different sizes.
+  std::size_t maxPoints = 0;
 };
 
 // s is the side of the square each point covers on the surface, s = sqrt(area/n).

@@ -464,6 +464,14 @@ void Loader::loadNode(const std::string& id, const YAML::Node& idNode, const YAM
       error(node.where, "node '" + id + "' (" + spec.type() + ") needs input '" + input.name + "' (" +
                             input.typeName() + ")",
             "wire it: in: { " + input.name + ": NODE }");
+  const auto& anyOf = spec.anyInputRequired();
+  if (inputsReadable && !anyOf.empty() &&
+      std::none_of(anyOf.begin(), anyOf.end(), [&](const std::string& name) { return node.inputs.count(name) > 0; })) {
+    std::string names;
+    for (const auto& name : anyOf) names += (names.empty() ? "'" : " or '") + name + "'";
+    error(node.where, "node '" + id + "' (" + spec.type() + ") needs input " + names,
+          "wire at least one: in: { " + anyOf.front() + ": NODE }");
+  }
 }
 
 void Loader::resolveWires(Pipeline& pipeline) {

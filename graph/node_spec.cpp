@@ -37,6 +37,11 @@ NodeSpec& NodeSpec::param(Param param) {
   return *this;
 }
 
+NodeSpec& NodeSpec::requireAnyInput(std::vector<std::string> names) {
+  anyInput_ = std::move(names);
+  return *this;
+}
+
 NodeSpec& NodeSpec::nondeterministic() {
   deterministic_ = false;
   return *this;

@@ -51,6 +51,8 @@ class NodeSpec {
   // The node cannot promise the same output for the same inputs: never cached.
   NodeSpec& nondeterministic();
   NodeSpec& probeColumns(std::string outputPort, ColumnProbe probe);
+  // Optional inputs of which at least one must be wired (Render: points or mesh).
+  NodeSpec& requireAnyInput(std::vector<std::string> names);
   NodeSpec& doc(std::string markdown);  // longer description for the node reference
 
   const std::string& type() const { return type_; }
@@ -72,12 +74,14 @@ class NodeSpec {
   // The input whose columns flow into `output` (see PortOptions::passes).
   const PortSpec* passedInput(const PortSpec& output) const;
   const ColumnProbe* columnProbe(std::string_view outputPort) const;
+  const std::vector<std::string>& anyInputRequired() const { return anyInput_; }
 
  private:
   std::string type_, summary_, category_ = "other", doc_;
   int version_ = 1;
   std::vector<PortSpec> inputs_, outputs_;
   std::vector<Param> params_;
+  std::vector<std::string> anyInput_;
   bool deterministic_ = true;
   std::vector<std::pair<std::string, ColumnProbe>> probes_;
 };

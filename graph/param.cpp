@@ -154,6 +154,11 @@ Param& Param::def(std::vector<double> values) {
   default_ = std::move(values);
   return *this;
 }
+Param& Param::def(std::vector<std::int64_t> values) {
+  if (kind_ != ParamKind::integers) throw schemaError(name_, "integer list default on a non-integer list");
+  default_ = std::move(values);
+  return *this;
+}
 Param& Param::def(std::vector<std::string> values) {
   if (kind_ != ParamKind::texts) throw schemaError(name_, "list default on a non-list");
   default_ = std::move(values);
@@ -340,6 +345,9 @@ std::string Param::toText(const ParamValue& value) const {
         else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(typed);
         else if constexpr (std::is_same_v<T, double>) return formatNumber(typed);
         else {
+          if constexpr (std::is_same_v<T, std::vector<double>>)
+            for (const auto& [name, values] : presets_)
+              if (values == typed) return name;
           std::string list = "[";
           for (const auto& item : typed) {
             if (list.size() > 1) list += ", ";

@@ -81,6 +81,7 @@ class Param {
   // parameter is complete, so it may come before allowAuto() or min().
   Param& def(const char* text);
   Param& def(std::vector<double> values);
+  Param& def(std::vector<std::int64_t> values);
   Param& def(std::vector<std::string> values);
   Param& min(double value);        // inclusive lower bound (numbers, lengths, list items)
   Param& max(double value);        // inclusive upper bound

@@ -16,6 +16,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addCompare(registry);
   nodes::addWritePoints(registry);
   nodes::addWriteTable(registry);
+  nodes::addRender(registry);
 }
 
 }  // namespace pcflow

@@ -16,5 +16,6 @@ void addPcaFrame(Registry& registry);
 void addCompare(Registry& registry);
 void addWritePoints(Registry& registry);
 void addWriteTable(Registry& registry);
+void addRender(Registry& registry);
 
 }  // namespace pcflow::nodes

@@ -34,3 +34,7 @@ nodes:
     type: WritePoints
     in: { points: pca.points }
     params: { path: "${out}/normals.ply" }
+  picture:
+    type: Render
+    in: { points: pca.points }
+    params: { path: "${out}/normals.png", color: normal, title: "PCA normals, k = 16" }

@@ -4,7 +4,8 @@ set -euo pipefail
 
 packages=(build-essential cmake pkg-config
           libeigen3-dev libnanoflann-dev nlohmann-json3-dev libyaml-cpp-dev libopenmesh-dev
-          catch2 libtbb-dev libcli11-dev libxxhash-dev liblzf-dev libpng-dev)
+          catch2 libtbb-dev libcli11-dev libxxhash-dev liblzf-dev libpng-dev
+          graphviz)
 
 missing=()
 for package in "${packages[@]}"; do

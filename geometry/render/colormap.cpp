@@ -378,7 +378,8 @@ Colorized colorize(std::span<const double> values, const ColorizeOptions& option
     const double t = lo == hi ? (v < lo ? 0.0 : v > lo ? 1.0 : 0.5) : (v - lo) / (hi - lo);
     result.colors[i] = sampleColor(samples, t);
   }, {}, 4096);
-  for (double v : values) result.invalidCount += std::isfinite(v) ? 0 : 1;
+  for (double v : values)
+    if (!std::isfinite(v)) ++result.invalidCount;
   return result;
 }
 

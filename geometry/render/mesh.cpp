@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "pcflow/geometry/parallel.hpp"
@@ -80,6 +81,27 @@ Rgb blend3(const Rgb& a, const Rgb& b, const Rgb& c, double wa, double wb, doubl
     return static_cast<std::uint8_t>(std::lround(std::clamp(wa * x + wb * y + wc * z, 0.0, 255.0)));
   };
   return {channel(a.r, b.r, c.r), channel(a.g, b.g, c.g), channel(a.b, b.b, c.b)};
+}
+
+// The part [t0, t1] of the segment a + t (b - a), t in [0, 1], within
+// `margin` pixels of the image (Liang–Barsky); false when no part is. Long
+// edges of a mesh seen close up are walked only where they can be seen.
+bool clipToImage(const Vec3& a, const Vec3& b, int width, int height, double margin, double& t0, double& t1) {
+  const double start[2] = {a.x(), a.y()};
+  const double delta[2] = {b.x() - a.x(), b.y() - a.y()};
+  const double high[2] = {width + margin, height + margin};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (delta[axis] == 0) {
+      if (start[axis] < -margin || start[axis] > high[axis]) return false;
+      continue;
+    }
+    double enter = (-margin - start[axis]) / delta[axis];
+    double leave = (high[axis] - start[axis]) / delta[axis];
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, leave);
+  }
+  return t0 <= t1;
 }
 
 struct Edge {
@@ -316,32 +338,37 @@ MeshDrawResult drawMesh(Canvas& canvas, const Camera& camera, const MeshData& me
 
   // Edges on top, in edge order (wireframe first, then the boundary over it).
   const double bias = style.edgeDepthBias / camera.scale;
+  // One step per pixel the edge crosses along its major axis, sampled on
+  // that pixel's centre line (steps of equal t would land on pixel borders,
+  // where rounding can skip a pixel).
   auto drawEdge = [&](const Edge& edge, Rgb color, int lineWidth) {
     const Vec3& a = pixelPositions[edge.a];
     const Vec3& b = pixelPositions[edge.b];
     if (!a.allFinite() || !b.allFinite()) return;
-    const double dx = b.x() - a.x();
-    const double dy = b.y() - a.y();
-    const double length = std::max(std::abs(dx), std::abs(dy));
-    if (length > 4.0 * (width + height)) return;  // far outside: not worth walking
-    const bool alongX = std::abs(dx) >= std::abs(dy);
-    const int steps = std::max(1, static_cast<int>(std::ceil(length)));
+    double t0 = 0, t1 = 1;
+    if (!clipToImage(a, b, width, height, lineWidth + 1, t0, t1)) return;
+    const Vec3 delta = b - a;
+    const bool alongX = std::abs(delta.x()) >= std::abs(delta.y());
+    const int major = alongX ? 0 : 1;
+    const double from = a[major] + t0 * delta[major];
+    const double to = a[major] + t1 * delta[major];
+    const double low = std::min(from, to);
+    const double high = std::max(from, to);
     const int lowOffset = -(lineWidth - 1) / 2;
-    for (int step = 0; step <= steps; ++step) {
-      const double t = static_cast<double>(step) / steps;
-      const double x = a.x() + t * dx;
-      const double y = a.y() + t * dy;
-      const double depth = a.z() + t * (b.z() - a.z());
-      const int baseColumn = static_cast<int>(std::floor(x));
-      const int baseRow = static_cast<int>(std::floor(y));
+    for (auto k = static_cast<int>(std::floor(low)); k <= static_cast<int>(std::floor(high)); ++k) {
+      const double centre = std::clamp(k + 0.5, low, high);
+      const double t = delta[major] == 0 ? t0 : (centre - a[major]) / delta[major];
+      const Vec3 p = a + t * delta;
+      const int baseColumn = alongX ? k : static_cast<int>(std::floor(p.x()));
+      const int baseRow = alongX ? static_cast<int>(std::floor(p.y())) : k;
       for (int offset = lowOffset; offset < lowOffset + lineWidth; ++offset) {
         const int column = alongX ? baseColumn : baseColumn + offset;
         const int row = alongX ? baseRow + offset : baseRow;
         if (!canvas.color.contains(column, row)) continue;
         const std::size_t pixel = canvas.depth.index(column, row);
         const std::uint32_t owner = render_detail::keyPrimitive(keys[pixel]);
-        const bool visible = owner == edge.face0 || owner == edge.face1 ||
-                             depth <= static_cast<double>(canvas.depth.depth[pixel]) + bias;
+        const bool ownFace = owner != kNoPrimitive && (owner == edge.face0 || owner == edge.face1);
+        const bool visible = ownFace || p.z() <= static_cast<double>(canvas.depth.depth[pixel]) + bias;
         if (visible) canvas.color.set(column, row, color);
       }
     }

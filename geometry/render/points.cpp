@@ -93,9 +93,11 @@ PointDrawResult drawPoints(Canvas& canvas, const Camera& camera, const PointData
   const double reach = radius + 1;
   auto rowsOf = [&](std::size_t i, int& first, int& last) {
     const Projected& p = projected[i];
-    if (!p.valid || p.x < -reach || p.x > width + reach || p.y < -reach || p.y > height + reach)
-      return false;
-    const Span rows = splatRows(p.y, radius);
+    if (!p.valid) return false;
+    const auto x = static_cast<double>(p.x);
+    const auto y = static_cast<double>(p.y);
+    if (x < -reach || x > width + reach || y < -reach || y > height + reach) return false;
+    const Span rows = splatRows(y, radius);
     first = std::max(rows.first, 0);
     last = std::min(rows.last, height - 1);
     return first <= last;
@@ -110,17 +112,19 @@ PointDrawResult drawPoints(Canvas& canvas, const Camera& camera, const PointData
     for (std::size_t k = bands.offsets[band]; k < bands.offsets[band + 1]; ++k) {
       const std::uint32_t i = bands.items[k];
       const Projected& p = projected[i];
+      const auto x = static_cast<double>(p.x);
+      const auto y = static_cast<double>(p.y);
       const std::uint64_t key = render_detail::visibilityKey(p.depth, i);
-      const Span rows = splatRows(p.y, radius);
-      const int centreRow = static_cast<int>(std::floor(p.y));
-      const int centreColumn = static_cast<int>(std::floor(p.x));
+      const Span rows = splatRows(y, radius);
+      const int centreRow = static_cast<int>(std::floor(y));
+      const int centreColumn = static_cast<int>(std::floor(x));
       for (int row = std::max(rows.first, bandFirst); row <= std::min(rows.last, bandLast); ++row) {
-        const double dy = row + 0.5 - p.y;
+        const double dy = row + 0.5 - y;
         int first = 1, last = 0;  // empty
         if (dy * dy <= sqRadius) {
           const double half = std::sqrt(sqRadius - dy * dy);
-          first = static_cast<int>(std::ceil(p.x - half - 0.5));
-          last = static_cast<int>(std::floor(p.x + half - 0.5));
+          first = static_cast<int>(std::ceil(x - half - 0.5));
+          last = static_cast<int>(std::floor(x + half - 0.5));
         }
         if (row == centreRow) {
           if (first > last) first = last = centreColumn;
@@ -164,7 +168,7 @@ PointDrawResult drawPoints(Canvas& canvas, const Camera& camera, const PointData
         // something else) are held just in front of it.
         logDepth[pixel] = depth == DepthBuffer::kEmpty
                               ? DepthBuffer::kEmpty
-                              : static_cast<float>(std::log(std::max(depth + offset, 1e-6 * eyeDistance)));
+                              : static_cast<float>(std::log(std::max(static_cast<double>(depth) + offset, 1e-6 * eyeDistance)));
       }
     }, {}, 8);
   }

@@ -18,10 +18,11 @@ namespace pcflow::render_detail {
 inline constexpr std::uint32_t kNoPrimitive = 0xFFFFFFFFu;
 
 // A float's bits made to order like the float itself (as unsigned integers):
-// positives get the sign bit set, negatives are all inverted. NaN is never
-// passed in.
+// positives get the sign bit set, negatives are all inverted. Adding +0 turns
+// -0 into +0, so that the two equal depths tie (and the index decides). NaN
+// is never passed in.
 inline std::uint32_t orderedBits(float depth) {
-  const auto bits = std::bit_cast<std::uint32_t>(depth);
+  const auto bits = std::bit_cast<std::uint32_t>(depth + 0.0f);
   return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
 }
 inline float depthOfOrderedBits(std::uint32_t ordered) {

@@ -65,17 +65,17 @@ TEST_CASE("pcflow cache ls, stats, gc and clear manage the store", "[cli]") {
   const auto ls = runCli({"cache", "ls", "--cache-dir", cache});
   REQUIRE(ls.exitCode == 0);
   for (const char* node : {"sample", "knn", "pca", "save"}) CHECK_THAT(ls.out, Catch::Contains(node));
-  CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache}).out, Catch::Contains("entries: 7"));
+  CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache}).out, Catch::Contains("entries: 8"));
   // a namespace left by another build is stale: gc removes it and nothing else of ours
   std::filesystem::create_directories(work / "cache/v1-0123456789abcdef/objects");
   pcflow::test::writeFile(work / "cache/v1-0123456789abcdef/objects/x.entry", "old");
   std::filesystem::create_directories(work / "cache/keep-me");
   CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache}).out, Catch::Contains("stale builds: 1"));
   CHECK_THAT(runCli({"cache", "gc", "--cache-dir", cache}).out, Catch::Contains("removed 1 entries"));
-  CHECK_THAT(runCli({"cache", "gc", "--cache-dir", cache, "--max-size", "0"}).out, Catch::Contains("removed 7 entries"));
+  CHECK_THAT(runCli({"cache", "gc", "--cache-dir", cache, "--max-size", "0"}).out, Catch::Contains("removed 8 entries"));
   CHECK(runCli({"cache", "gc", "--cache-dir", cache, "--max-age", "3x"}).exitCode == 2);
   REQUIRE(runCli({"run", kDemo, "--cache-dir", cache, "--progress", "none", "-q"}, {.cwd = work.path()}).exitCode == 0);
-  CHECK_THAT(runCli({"cache", "clear", "--cache-dir", cache}).out, Catch::Contains("removed 7 entries"));
+  CHECK_THAT(runCli({"cache", "clear", "--cache-dir", cache}).out, Catch::Contains("removed 8 entries"));
   CHECK(std::filesystem::exists(work / "cache/keep-me"));  // not ours: left alone
 }
 
@@ -90,7 +90,7 @@ TEST_CASE("pcflow snapshot record, check, accept", "[cli]") {
   CHECK_THAT(mismatch.out, Catch::Contains("MISMATCH save.points"));
   CHECK_THAT(mismatch.out, Catch::Contains("point count: expected 3000, got 3001"));
   const auto review = runCli({"snapshot", "review", "--dir", dir});
-  CHECK_THAT(review.out, Catch::Contains("2 pending"));
+  CHECK_THAT(review.out, Catch::Contains("3 pending"));
   CHECK(runCli({"snapshot", "accept", kDemo, "--dir", dir}).exitCode == 0);
   CHECK(runCli({"snapshot", "check", kDemo, "--dir", dir, "--set", "n=3001"}).exitCode == 0);
   SECTION("under CI=true nothing is written") {

@@ -45,14 +45,14 @@ TEST_CASE("the demo prints progress and its table, a rerun is all cache hits", "
   const auto first = runCli({"run", kDemo, "--cache-dir", cache}, {.cwd = work.path()});
   INFO(first.err);
   REQUIRE(first.exitCode == 0);
-  CHECK_THAT(first.err, Catch::Contains("[7/7]"));
+  CHECK_THAT(first.err, Catch::Contains("[8/8]"));
   CHECK_THAT(first.out, Catch::Contains("| normal | rms_angle_deg |"));
   CHECK(std::filesystem::exists(work / "out/demo/normals.ply"));
   CHECK(std::filesystem::exists(work / "out/demo/errors.md"));
 
   const auto second = runCli({"run", kDemo, "--cache-dir", cache, "--explain"}, {.cwd = work.path()});
   REQUIRE(second.exitCode == 0);
-  CHECK_THAT(second.out, Catch::Contains("7 of 7 nodes from the cache"));
+  CHECK_THAT(second.out, Catch::Contains("8 of 8 nodes from the cache"));
   for (const auto& [node, outcome] : explainOutcomes(second.out)) {
     INFO(node);
     CHECK(outcome == "hit (disk)");
@@ -64,7 +64,7 @@ TEST_CASE("the demo prints progress and its table, a rerun is all cache hits", "
     const auto outcome = explainOutcomes(changed.out);
     CHECK(outcome.at("sample") == "hit (disk)");
     CHECK(outcome.at("noisy") == "hit (disk)");
-    for (const char* node : {"knn", "pca", "errors", "table", "save"}) {
+    for (const char* node : {"knn", "pca", "errors", "table", "save", "picture"}) {
       INFO(node);
       CHECK(outcome.at(node) == "miss");
     }
@@ -106,8 +106,8 @@ TEST_CASE("progress json emits one JSON event per line for host applications", "
     ++events[event.at("event").get<std::string>()];
   }
   CHECK(events["run_started"] == 1);
-  CHECK(events["node_started"] == 7);
-  CHECK(events["node_finished"] == 7);
+  CHECK(events["node_started"] == 8);
+  CHECK(events["node_finished"] == 8);
   CHECK(events["run_finished"] == 1);
   CHECK(result.out.empty());
 }

@@ -83,11 +83,24 @@ std::vector<fs::path> compiledSources() {
 
 }  // namespace
 
-TEST_CASE("docs/nodes.md is the reference generated from the schemas", "[docs]") {
+TEST_CASE("the node reference, node pages and pictures are what pcflow docs generates", "[docs]") {
+  // Stale files are regenerated in the source tree (review and commit them),
+  // and the test fails so that nobody forgets.
+  const auto check = test::runCli({"docs", "docs", "--check"});
+  INFO(check.out << check.err);
+  if (check.exitCode == 1 && check.err.empty()) {
+    const auto regenerate = test::runCli({"docs", "docs"});
+    FAIL("the docs were stale and are regenerated; commit them:\n" << regenerate.out << regenerate.err);
+  }
+  CHECK(check.exitCode == 0);
+  CHECK(check.out == "the node pages are up to date\n");
   Registry registry;
   registerBuiltinNodes(registry);
-  INFO("regenerate it: build/pcflow describe --all --format markdown > docs/nodes.md");
-  CHECK(test::readFile(kSource / "docs/nodes.md") == nodeReferenceMarkdown(registry));
+  for (const auto& type : registry.typeNames()) {
+    INFO(type);
+    CHECK(fs::exists(kSource / "docs/nodes" / (type + ".png")));
+    CHECK_THAT(test::readFile(kSource / "docs/nodes" / (type + ".md")), Catch::Contains("](" + type + ".png)"));
+  }
 }
 
 TEST_CASE("every example in README.md and docs/ runs", "[docs]") {

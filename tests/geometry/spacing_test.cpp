@@ -91,6 +91,19 @@ TEST_CASE("spacing of uniform samples of the unit sphere is about sqrt(4 pi / n)
   }
 }
 
+TEST_CASE("spacing of a thinned cloud (maxPoints) is scaled back to the full density", "[spacing]") {
+  // Every 4th of 80000 uniform sphere samples is still uniform, at a quarter
+  // of the density: its s is twice the full cloud's, and the scale
+  // sqrt(20000 / 80000) brings it back to 0.9721 sqrt(4 pi / n), within the
+  // thinned estimate's own 1% (see above).
+  const std::size_t n = 80000;
+  const std::vector<Vec3> sphere = uniformSphere(n, 7);
+  const double thinned = estimateSpacing(sphere, {.maxPoints = 20000});
+  CHECK(thinned / std::sqrt(4 * std::numbers::pi / n) == Approx(gammaMedianFactor).epsilon(0.01));
+  CHECK(thinned != estimateSpacing(sphere));  // it did thin
+  CHECK(estimateSpacing(sphere, {.maxPoints = n}) == estimateSpacing(sphere));
+}
+
 TEST_CASE("spacing ignores duplicated points", "[spacing]") {
   // 20% of the points duplicated (some several times), appended or
   // interleaved: the distinct positions are the same, so s is the same

@@ -1,0 +1,83 @@
+// pcflow view FILE...: point and mesh files as one self-contained HTML page
+// with the WebGL viewer (runtime/html_viewer.hpp).
+#include <iostream>
+#include <set>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "pcflow/geometry/io/atomic_file.hpp"
+#include "pcflow/geometry/io/mesh_file.hpp"
+#include "pcflow/geometry/io/read_points.hpp"
+#include "pcflow/runtime/html_viewer.hpp"
+
+namespace pcflow::cli {
+namespace {
+
+struct ViewArgs {
+  std::vector<std::string> files;
+  std::string output = "view.html";
+  std::size_t budget = 2'000'000;
+  std::string title;
+  std::string color;
+  char up = 'z';
+};
+
+// A file's points and every column; its triangles too when it has faces.
+ViewerLayer readLayer(const std::string& file, const std::string& name) {
+  ViewerLayer layer = viewerLayer(name, readPoints(file));
+  if (fileHasFaces(file)) {
+    TriangleMesh mesh = readMesh(file);
+    for (const auto& warning : mesh.warnings) std::cerr << "warning: " << file << ": " << warning << '\n';
+    layer.triangles = std::move(mesh.triangles);
+  }
+  return layer;
+}
+
+int view(const ViewArgs& args) {
+  // layers are named by file name, or by path where two names collide
+  std::multiset<std::string> names;
+  for (const auto& file : args.files) names.insert(std::filesystem::path(file).filename().string());
+  std::vector<ViewerLayer> layers;
+  for (const auto& file : args.files) {
+    const std::string name = std::filesystem::path(file).filename().string();
+    try {
+      layers.push_back(readLayer(file, names.count(name) > 1 ? file : name));
+    } catch (const std::exception& e) {
+      std::cerr << "pcflow view: " << e.what() << '\n';
+      return kRuntimeError;
+    }
+  }
+  std::size_t total = 0;
+  for (const auto& layer : layers) total += layer.positions.size();
+  try {
+    const std::string html =
+        viewerHtml(layers, {.pointBudget = args.budget, .title = args.title, .upAxis = args.up, .colorBy = args.color});
+    AtomicFile out(args.output);
+    out.stream() << html;
+    out.commit();
+  } catch (const std::exception& e) {
+    std::cerr << "pcflow view: " << e.what() << '\n';
+    return kRuntimeError;
+  }
+  std::cout << "wrote " << args.output << " (" << layers.size() << (layers.size() == 1 ? " layer, " : " layers, ")
+            << std::min(total, args.budget) << " of " << total << " points)\n";
+  return kOk;
+}
+
+}  // namespace
+
+Command addViewCommand(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* command = app.add_subcommand("view", "Write point and mesh files as one self-contained HTML 3D viewer");
+  command->add_option("files", args->files, "files ReadPoints reads; PLY/OFF/OBJ faces are shown as meshes")->required();
+  command->add_option("-o,--output", args->output, "the HTML page (default: view.html)");
+  command->add_option("--budget", args->budget, "points embedded at most, over all files (default: 2000000)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--title", args->title, "the page title (default: the file names)");
+  command->add_option("--color", args->color, "the column shown first");
+  command->add_option("--up", args->up, "the up axis of the orbit camera: x, y or z (default: z)")
+      ->check(CLI::IsMember({"x", "y", "z"}));
+  return [args] { return view(*args); };
+}
+
+}  // namespace pcflow::cli

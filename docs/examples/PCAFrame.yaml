@@ -1,0 +1,24 @@
+pcflow: 1
+name: PCAFrame
+description: "Surface variation of a noisy torus over 16 neighbors: low on the flat outside, higher inside the ring"
+params:
+  picture: { default: out/examples/PCAFrame.png, doc: the picture }
+nodes:
+  torus:
+    type: Sample
+    params: { shape: torus, n: 30000, seed: 1 }
+  noisy:
+    type: AddNoise
+    in: { points: torus }
+    params: { position_sigma: 0.002, seed: 2 }
+  knn:
+    type: KNN
+    in: { points: noisy }
+    params: { k: 16 }
+  pca:
+    type: PCAFrame
+    in: { points: noisy, neighbors: knn }
+  picture:
+    type: Render
+    in: { points: pca.points }
+    params: { path: "${picture}", color: surface_variation, size: [640, 480] }

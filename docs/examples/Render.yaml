@@ -1,0 +1,19 @@
+pcflow: 1
+name: Render
+description: "An ellipsoid's exact kmax from the front, with a title and a fixed colour range"
+params:
+  picture: { default: out/examples/Render.png, doc: the picture }
+nodes:
+  ellipsoid:
+    type: Sample
+    params: { shape: ellipsoid, n: 30000, seed: 1 }
+  picture:
+    type: Render
+    in: { points: ellipsoid }
+    params:
+      path: "${picture}"
+      color: kmax
+      range: [0, 3]
+      view: front
+      title: ellipsoid kmax
+      size: [640, 480]
