@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -291,5 +292,23 @@ Shape parseShape(std::string_view name) {
 }
 
 std::span<const std::string_view> shapeNames() { return kShapeNames; }
+
+GridMesh torusGridMesh(int nu, int nv, double majorRadius, double minorRadius) {
+  if (nu < 3 || nv < 3) throw std::invalid_argument("torusGridMesh: nu and nv must be at least 3");
+  GridMesh mesh;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
+      const double ring = majorRadius + minorRadius * std::cos(v);
+      mesh.positions.emplace_back(ring * std::cos(u), ring * std::sin(u), minorRadius * std::sin(v));
+    }
+  auto vertex = [&](int i, int j) { return static_cast<Index>((i % nu) * nv + (j % nv)); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      mesh.faces.push_back({vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)});
+      mesh.faces.push_back({vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
+    }
+  return mesh;
+}
 
 }  // namespace pcflow

@@ -28,6 +28,7 @@
 // loop consumes only that stream), so the output is bit-identical at any
 // thread count, and sample i does not depend on `count`.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -77,6 +78,16 @@ struct SampledShape {
 // range (non-positive radius, r >= R, ...); parameters of other shapes are
 // ignored.
 SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progress = {});
+
+// A torus with axis z as an nu × nv grid of quads, two triangles each,
+// wrapping around in both directions: closed, nu nv vertices, 2 nu nv
+// triangles, oriented outward. Vertex i nv + j sits at u = 2 pi i / nu
+// around the axis and v = 2 pi j / nv around the tube.
+struct GridMesh {
+  std::vector<Vec3> positions;
+  std::vector<std::array<Index, 3>> faces;
+};
+GridMesh torusGridMesh(int nu, int nv, double majorRadius = 1, double minorRadius = 0.35);
 
 // "sphere", "torus", ... (the enumerator's name).
 std::string_view shapeName(Shape shape);

@@ -25,7 +25,6 @@ using namespace pcflow;
 namespace {
 
 constexpr int kRuns = 3;
-constexpr double kPi = 3.141592653589793;
 
 double medianSeconds(int threads, const std::function<void()>& work) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
@@ -39,27 +38,6 @@ double medianSeconds(int threads, const std::function<void()>& work) {
   return seconds[kRuns / 2];
 }
 
-// The torus (R = 1, r = 0.35) as an nu × nv grid of quads, two triangles each.
-struct Mesh {
-  std::vector<Vec3> positions;
-  std::vector<std::array<Index, 3>> faces;
-};
-Mesh torusMesh(int nu, int nv) {
-  Mesh mesh;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const double u = 2 * kPi * i / nu, v = 2 * kPi * j / nv;
-      mesh.positions.push_back({(1 + 0.35 * std::cos(v)) * std::cos(u), (1 + 0.35 * std::cos(v)) * std::sin(u),
-                                0.35 * std::sin(v)});
-    }
-  auto vertex = [&](int i, int j) { return static_cast<Index>((i % nu) * nv + (j % nv)); };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      mesh.faces.push_back({vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)});
-      mesh.faces.push_back({vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
-    }
-  return mesh;
-}
 
 }  // namespace
 
@@ -67,7 +45,7 @@ int main(int argc, char** argv) {
   const std::size_t count = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1'000'000;
   const std::string png = argc > 2 ? argv[2] : "render_bench.png";
   const SampledShape torus = sampleShape({.shape = Shape::torus, .count = count, .seed = 1});
-  const Mesh mesh = torusMesh(400, 250);
+  const GridMesh mesh = torusGridMesh(400, 250);
   const RenderOptions options{.width = 1024, .height = 768};
 
   Colorized colors;

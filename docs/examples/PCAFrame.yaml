@@ -1,6 +1,6 @@
 pcflow: 1
 name: PCAFrame
-description: "Surface variation of a noisy torus over 16 neighbors: low on the flat outside, higher inside the ring"
+description: "Surface variation of a torus with slight noise over 40 neighbors: it grows with the curvature, highest on the inner ring"
 params:
   picture: { default: out/examples/PCAFrame.png, doc: the picture }
 nodes:
@@ -10,11 +10,11 @@ nodes:
   noisy:
     type: AddNoise
     in: { points: torus }
-    params: { position_sigma: 0.002, seed: 2 }
+    params: { position_sigma: 0.0003, seed: 2 }
   knn:
     type: KNN
     in: { points: noisy }
-    params: { k: 16 }
+    params: { k: 40 }
   pca:
     type: PCAFrame
     in: { points: noisy, neighbors: knn }

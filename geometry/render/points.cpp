@@ -44,6 +44,39 @@ Rgb scaled(Rgb color, double factor) {
   return {channel(color.r), channel(color.g), channel(color.b)};
 }
 
+// See PointStyle::fillGaps. Reads `keys`, returns the filled copy, so the
+// result does not depend on the order pixels are visited in.
+std::vector<std::uint64_t> fillGaps(const std::vector<std::uint64_t>& keys, int width, int height, double radius,
+                                    double scale) {
+  const int d = static_cast<int>(std::ceil(radius));
+  const double gap = 2 * d / scale;
+  auto depthOf = [](std::uint64_t key) { return render_detail::keyDepth(key); };
+  const int offsets[8][2] = {{-d, -d}, {0, -d}, {d, -d}, {-d, 0}, {d, 0}, {-d, d}, {0, d}, {d, d}};
+  std::vector<std::uint64_t> filled = keys;
+  const auto rowWidth = static_cast<std::size_t>(width);
+  parallelFor(static_cast<std::size_t>(height), [&](std::size_t rowIndex) {
+    const int row = static_cast<int>(rowIndex);
+    for (int column = 0; column < width; ++column) {
+      const std::size_t pixel = rowIndex * rowWidth + static_cast<std::size_t>(column);
+      const double own = static_cast<double>(depthOf(keys[pixel]));
+      int nearer = 0;
+      std::uint64_t nearest = ~std::uint64_t{0};
+      for (const auto& offset : offsets) {
+        const int x = column + offset[0], y = row + offset[1];
+        if (x < 0 || y < 0 || x >= width || y >= height) continue;
+        const std::uint64_t key = keys[static_cast<std::size_t>(y) * rowWidth + static_cast<std::size_t>(x)];
+        if (render_detail::keyPrimitive(key) == kNoPrimitive) continue;
+        if (static_cast<double>(depthOf(key)) < own - gap) {
+          ++nearer;
+          nearest = std::min(nearest, key);
+        }
+      }
+      if (nearer >= 6) filled[pixel] = nearest;
+    }
+  }, {}, 8);
+  return filled;
+}
+
 }  // namespace
 
 PointDrawResult drawPoints(Canvas& canvas, const Camera& camera, const PointData& points,
@@ -139,6 +172,11 @@ PointDrawResult drawPoints(Canvas& canvas, const Camera& camera, const PointData
       }
     }
   }, {}, 1);
+
+  if (style.fillGaps) {
+    keys = fillGaps(keys, width, height, radius, camera.scale);
+    keys = fillGaps(keys, width, height, 2 * radius, camera.scale);  // gaps up to twice as wide
+  }
 
   // Pass 1: the depth of every won pixel, for the depth test of later calls
   // and for eye-dome lighting, which reads the neighbours' depths.

@@ -61,6 +61,14 @@ struct PointStyle {
   double ambient = 0.25;           // lambert: the shade of a point seen edge-on
   double edlStrength = 1;          // edl: the exponent's factor (0 = no shading)
   int edlRadius = 1;               // edl: R, the neighbours' distance in pixels
+  // Gaps between the splats of a surface let points of a surface behind show
+  // through as specks of its colour. With fillGaps, a pixel won by a point
+  // (or left empty) that at least 6 of its 8 neighbours at D = ceil(radius)
+  // pixels (along rows, columns and diagonals) see more than 2 D pixels'
+  // worth of depth nearer takes the nearest of those neighbours' points. A
+  // silhouette has near neighbours on one side only, so it does not grow.
+  // A second pass at D = ceil(2 radius) closes gaps up to twice as wide.
+  bool fillGaps = true;
 };
 
 struct PointDrawResult {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -19,6 +20,9 @@ using pcflow::SampledShape;
 using pcflow::SampleOptions;
 using pcflow::Shape;
 using pcflow::Vec3;
+using pcflow::GridMesh;
+using pcflow::Index;
+using pcflow::torusGridMesh;
 
 namespace {
 
@@ -497,4 +501,30 @@ TEST_CASE("out-of-range shape parameters are rejected", "[shapes]") {
   CHECK_NOTHROW(pcflow::sampleShape({.shape = Shape::sphere, .count = 10, .minorRadius = 5}));
   CHECK_THROWS_WITH(pcflow::sampleShape({.shape = Shape::torus, .majorRadius = 0.3}),
                     Catch::Contains("minorRadius < majorRadius"));
+}
+
+TEST_CASE("torusGridMesh is a closed, outward torus on the analytic surface", "[shapes]") {
+  const double R = 1, r = 0.35;
+  const GridMesh mesh = torusGridMesh(30, 12, R, r);
+  REQUIRE(mesh.positions.size() == 360);
+  REQUIRE(mesh.faces.size() == 720);
+  // every vertex on (sqrt(x^2 + y^2) - R)^2 + z^2 = r^2
+  for (const Vec3& p : mesh.positions) CHECK(std::hypot(std::hypot(p.x(), p.y()) - R, p.z()) == Approx(r));
+  // closed: every undirected edge has two faces, once in each direction
+  std::map<std::pair<Index, Index>, int> directed;
+  for (const auto& f : mesh.faces)
+    for (int e = 0; e < 3; ++e) ++directed[{f[e], f[(e + 1) % 3]}];
+  for (const auto& [edge, count] : directed) {
+    CHECK(count == 1);
+    CHECK(directed.count({edge.second, edge.first}) == 1);
+  }
+  CHECK(mesh.positions.size() - directed.size() / 2 + mesh.faces.size() == 0);  // Euler characteristic of a torus
+  // outward: each face's normal points away from the tube's centre line
+  for (const auto& f : mesh.faces) {
+    const Vec3 a = mesh.positions[f[0]], b = mesh.positions[f[1]], c = mesh.positions[f[2]];
+    const Vec3 centroid = (a + b + c) / 3;
+    const Vec3 axisPoint = R * Vec3(centroid.x(), centroid.y(), 0).normalized();
+    CHECK((b - a).cross(c - a).dot(centroid - axisPoint) > 0);
+  }
+  CHECK_THROWS_AS(torusGridMesh(2, 12), std::invalid_argument);
 }

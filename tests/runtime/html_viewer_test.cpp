@@ -11,6 +11,7 @@
 #include <numbers>
 #include <set>
 
+#include "pcflow/geometry/io/png.hpp"
 #include "pcflow/runtime/base64.hpp"
 #include "pcflow/runtime/html_viewer.hpp"
 #include "support/browser.hpp"
@@ -340,22 +341,17 @@ TEST_CASE("viewer page in headless Chromium: a torus and a mesh are drawn, statu
   CHECK(error->text.empty());
   CHECK(result.dom.find("id=\"pcflow-error\" role=\"alert\" hidden=\"\"") != std::string::npos);
 
-  if (!test::havePngDecoder()) {
-    WARN("screenshot not checked: the tests were built without libpng (libpng-dev)");
-    return;
-  }
-  const auto image = test::readPng(options.screenshot);
-  REQUIRE(image);
-  CHECK(image->width == options.width);
-  CHECK(image->height == options.height);
+  const RgbImage image = readPng(options.screenshot);
+  CHECK(image.width == options.width);
+  CHECK(image.height == options.height);
   // Right of the panel (10 + 230 px wide, at the left) only the canvas shows:
   // the background #181a1f and the data. The torus alone covers about a
   // fifth of that area at the initial view; a blank or failed frame, none.
   std::size_t drawn = 0, total = 0;
   std::set<std::uint32_t> colours;
-  for (int y = 0; y < image->height; ++y)
-    for (int x = 260; x < image->width; ++x) {
-      const std::uint8_t* p = &image->pixels[4 * (static_cast<std::size_t>(y) * image->width + x)];
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 260; x < image.width; ++x) {
+      const std::uint8_t* p = &image.pixels[3 * (static_cast<std::size_t>(y) * image.width + x)];
       ++total;
       if (std::abs(p[0] - 0x18) + std::abs(p[1] - 0x1a) + std::abs(p[2] - 0x1f) > 12) ++drawn;
       colours.insert(std::uint32_t{p[0]} << 16 | std::uint32_t{p[1]} << 8 | p[2]);

@@ -13,10 +13,6 @@
 
 #include "support/files.hpp"
 
-#ifdef PCFLOW_HAVE_LIBPNG
-#include <png.h>
-#endif
-
 extern char** environ;
 
 namespace pcflow::test {
@@ -161,36 +157,6 @@ std::optional<ElementText> findElement(const std::string& html, const std::strin
     else if (!inTag) element.text += html[i];
   }
   return element;
-}
-
-bool havePngDecoder() {
-#ifdef PCFLOW_HAVE_LIBPNG
-  return true;
-#else
-  return false;
-#endif
-}
-
-std::optional<RgbaImage> readPng(const std::filesystem::path& file) {
-#ifdef PCFLOW_HAVE_LIBPNG
-  png_image image;
-  std::memset(&image, 0, sizeof image);
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, file.c_str())) return std::nullopt;
-  image.format = PNG_FORMAT_RGBA;
-  RgbaImage out;
-  out.width = static_cast<int>(image.width);
-  out.height = static_cast<int>(image.height);
-  out.pixels.resize(std::size_t{4} * image.width * image.height);
-  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
-    png_image_free(&image);
-    return std::nullopt;
-  }
-  return out;
-#else
-  (void)file;
-  return std::nullopt;
-#endif
 }
 
 }  // namespace pcflow::test

@@ -59,15 +59,6 @@ struct ElementText {
 std::optional<ElementText> findElement(const std::string& html, const std::string& id,
                                        const std::string& attribute);
 
-// An RGBA image decoded from a PNG file (libpng's simplified API); nullopt
-// when the file cannot be read or decoded, or when the tests were built
-// without libpng (havePngDecoder() says which).
-struct RgbaImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> pixels = {};  // 4 bytes a pixel, rows top to bottom
-};
-bool havePngDecoder();
-std::optional<RgbaImage> readPng(const std::filesystem::path& file);
 
 }  // namespace pcflow::test
 

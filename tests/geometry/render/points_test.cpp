@@ -148,8 +148,10 @@ TEST_CASE("a lambert-shaded sphere of points is brightest at the centre", "[rend
   const Camera camera = fitCamera(sphere.positions, {.width = 320, .height = 320, .view = ViewDirection::front()});
   REQUIRE(camera.scale == Approx(144).epsilon(1e-3));
   Canvas canvas(320, 320, kWhite);
-  const PointDrawResult result =
-      drawPoints(canvas, camera, {.positions = sphere.positions, .normals = sphere.normal}, {.radiusPixels = 2});
+  // Each pixel is compared with the shade of its own point (fillGaps would
+  // lend it a neighbour's; the far side shades the same, |n.v| being even).
+  const PointDrawResult result = drawPoints(canvas, camera, {.positions = sphere.positions, .normals = sphere.normal},
+                                            {.radiusPixels = 2, .fillGaps = false});
   CHECK(result.shading == PointShading::lambert);
   // The winner of a pixel is a point within 2 pixels of its centre, so its ρ
   // is off by at most 2/144; for ρ <= 0.7 the slope of sqrt(1 - ρ²) is at
@@ -298,4 +300,42 @@ TEST_CASE("drawPoints rejects bad radii, columns and shading parameters", "[rend
   CHECK_THROWS_AS(drawPoints(canvas, camera, {.positions = positions}, {.edlRadius = 0}), std::invalid_argument);
   // Nothing was drawn by the rejected calls.
   CHECK(coveredPixels(canvas) == 0);
+}
+
+TEST_CASE("fillGaps hides a far surface seen through a gap between near splats, and keeps silhouettes", "[render]") {
+  // A near plane (depth 0, blue) of points every 2 pixels with radius 1.2
+  // over a far plane (depth 50, red) that covers the image. One near point is
+  // missing: without fillGaps the far plane shows through its gap.
+  const int width = 60, height = 40;
+  auto draw = [&](bool fill, int nearColumns) {
+    std::vector<Vec3> positions;
+    std::vector<Rgb> colors;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        positions.emplace_back(x + 0.5, y + 0.5, 50);
+        colors.push_back(kRed);
+      }
+    for (int y = 1; y < height; y += 2)
+      for (int x = 1; x < nearColumns; x += 2) {
+        if (x == 29 && y == 19) continue;  // the gap
+        positions.emplace_back(x, y, 0);
+        colors.push_back(kBlue);
+      }
+    Canvas canvas(width, height, kWhite);
+    drawPoints(canvas, pixelCamera(width, height), {.positions = positions, .colors = colors},
+               {.radiusPixels = 1.2, .fillGaps = fill});
+    return canvas;
+  };
+  auto redInside = [](const Canvas& canvas, int columns) {
+    std::size_t count = 0;
+    for (int y = 2; y < canvas.height() - 2; ++y)
+      for (int x = 2; x < columns - 2; ++x) count += canvas.color.at(x, y) == kRed ? 1 : 0;
+    return count;
+  };
+  CHECK(redInside(draw(false, width), width) > 0);
+  CHECK(redInside(draw(true, width), width) == 0);
+  // The near plane over the left half only: its right edge is a silhouette
+  // over the far plane, and filling moves it by no pixel.
+  CHECK(drawnPixels(draw(true, 30)) == drawnPixels(draw(false, 30)));
+  CHECK(test::pixelsOfColor(draw(true, 30).color, kRed) == test::pixelsOfColor(draw(false, 30).color, kRed));
 }

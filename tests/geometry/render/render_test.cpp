@@ -30,27 +30,6 @@ std::size_t pixelsOfColorIn(const RgbImage& image, const PixelRect& rect, Rgb co
   return count;
 }
 
-// A torus as a quad mesh split into triangles: nu × nv vertices.
-struct TorusMesh {
-  std::vector<Vec3> positions;
-  std::vector<std::array<Index, 3>> faces;
-};
-TorusMesh torusMesh(int nu, int nv) {
-  TorusMesh mesh;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-      mesh.positions.push_back({(1 + 0.35 * std::cos(v)) * std::cos(u), (1 + 0.35 * std::cos(v)) * std::sin(u),
-                                0.35 * std::sin(v)});
-    }
-  auto vertex = [&](int i, int j) { return static_cast<Index>((i % nu) * nv + (j % nv)); };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      mesh.faces.push_back({vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)});
-      mesh.faces.push_back({vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
-    }
-  return mesh;
-}
 
 }  // namespace
 
@@ -204,7 +183,7 @@ TEST_CASE("drawTitle centres the title in its band", "[render]") {
 TEST_CASE("renderScene gives the same pixels at 1 and 2 threads", "[render]") {
   // A mesh, EDL points, lambert points and coloured points, with a colorbar:
   // every code path that runs in parallel.
-  const TorusMesh mesh = torusMesh(60, 24);
+  const GridMesh mesh = torusGridMesh(60, 24);
   const SampledShape sphere = sampleShape({.shape = Shape::sphere, .count = 30000, .seed = 5, .radius = 0.6});
   const SampledShape torus = sampleShape({.shape = Shape::torus, .count = 30000, .seed = 6});
   std::vector<Vec3> shifted = torus.positions;
