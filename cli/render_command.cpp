@@ -1,5 +1,6 @@
-// pcflow render FILE: one file through ReadPoints (and ReadMesh when it has
-// faces) into a Render node; every Render parameter is an option.
+// pcflow render FILE: a mesh file through ReadPoints and ReadMesh into a
+// Render node, any other file (geometry/io/scene_file.hpp) as a cloud bound
+// to an Input node; every Render parameter is an option.
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -8,7 +9,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "run_report.hpp"
-#include "pcflow/geometry/io/mesh_file.hpp"
+#include "pcflow/geometry/io/scene_file.hpp"
+#include "pcflow/nodes/point_table_conversion.hpp"
 
 namespace pcflow::cli {
 namespace {
@@ -22,13 +24,18 @@ struct RenderArgs {
   std::string progress = "auto";
 };
 
-// The in-memory pipeline. Paths are written as JSON strings, which YAML
+// The in-memory pipeline: a mesh file read by ReadPoints and ReadMesh, or a
+// cloud bound to `points`. Paths are written as JSON strings, which YAML
 // reads back verbatim.
 std::string renderPipeline(const RenderArgs& args, bool mesh) {
   const std::string file = nlohmann::json(args.file).dump();
   std::string yaml = "pcflow: 1\nname: render\nnodes:\n";
-  yaml += "  points: { type: ReadPoints, params: { path: " + file + " } }\n";
-  if (mesh) yaml += "  mesh: { type: ReadMesh, params: { path: " + file + " } }\n";
+  if (mesh) {
+    yaml += "  points: { type: ReadPoints, params: { path: " + file + " } }\n";
+    yaml += "  mesh: { type: ReadMesh, params: { path: " + file + " } }\n";
+  } else {
+    yaml += "  points: { type: Input }\n";
+  }
   yaml += "  render:\n    type: Render\n";
   yaml += mesh ? "    in: { points: points, mesh: mesh }\n" : "    in: { points: points }\n";
   yaml += "    params:\n      path: " + nlohmann::json(args.output).dump() + "\n";
@@ -37,14 +44,34 @@ std::string renderPipeline(const RenderArgs& args, bool mesh) {
   return yaml;
 }
 
+// The clouds of a scene file as one: a .conf's scans in their model frame,
+// numbered in an integer column `scan`.
+PointCloud mergedCloud(std::vector<SceneCloud> clouds) {
+  if (clouds.size() == 1) return nodes::toPointCloud(std::move(clouds.front().table));
+  PointTable merged;
+  std::vector<double> scan;
+  for (std::size_t c = 0; c < clouds.size(); ++c) {
+    const PointTable& table = clouds[c].table;
+    merged.positions.insert(merged.positions.end(), table.positions.begin(), table.positions.end());
+    scan.insert(scan.end(), table.positions.size(), static_cast<double>(c));
+  }
+  merged.columns.push_back({.name = "scan", .width = 1, .integer = true, .values = std::move(scan)});
+  return nodes::toPointCloud(std::move(merged));
+}
+
 int render(RenderArgs args) {
   if (args.output.empty()) args.output = std::filesystem::path(args.file).stem().string() + ".png";
-  bool mesh = false;
+  std::vector<SceneCloud> clouds;
   try {
-    mesh = fileHasFaces(args.file);
+    clouds = readSceneFile(args.file);
   } catch (const std::exception& e) {
     std::cerr << "pcflow render: " << e.what() << '\n';
     return kRuntimeError;
+  }
+  const bool mesh = clouds.size() == 1 && clouds.front().table.faceCount() > 0;
+  for (const auto& cloud : clouds) {
+    for (const auto& warning : cloud.table.warnings) std::cerr << "warning: " << cloud.name << ": " << warning << '\n';
+    for (const auto& note : cloud.notes) std::cerr << "note: " << cloud.name << ": " << note << '\n';
   }
   std::vector<std::string> overrides;
   for (const auto& [name, value] : args.values) overrides.push_back("render." + name + "=" + value);
@@ -59,8 +86,9 @@ int render(RenderArgs args) {
   }
   Runtime runtime(builtinRegistry(), {});  // one picture: nothing worth caching
   const std::unique_ptr<ProgressListener> progress = makeProgress(args.progress);
-  const RunResult result = runInterruptibly(runtime, *pipeline,
-                                             {.threads = args.threads, .useCache = false, .progress = progress.get()});
+  RunOptions options{.threads = args.threads, .useCache = false, .progress = progress.get()};
+  if (!mesh) options.bindings["points"] = Value::of(mergedCloud(std::move(clouds)));
+  const RunResult result = runInterruptibly(runtime, *pipeline, options);
   if (result.cancelled()) return kInterrupted;
   if (!result.ok()) {
     for (const auto& record : result.records())
@@ -77,7 +105,8 @@ int render(RenderArgs args) {
 Command addRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* command = app.add_subcommand("render", "Render a point or mesh file to a PNG (the Render node's options)");
-  command->add_option("file", args->file, "a file ReadPoints reads (PLY, XYZ, PCD, OFF, OBJ); PLY/OFF/OBJ faces are drawn as a mesh")
+  command->add_option("file", args->file,
+                      "a file ReadPoints reads (PLY/OFF/OBJ faces are drawn as a mesh), a .normals file, or a Scanalyze .conf")
       ->required();
   command->add_option("-o,--output", args->output, "the PNG (default: the file's name with .png, here)");
   const NodeSpec& spec = builtinRegistry().find("Render")->spec;
@@ -97,7 +126,7 @@ Command addRenderCommand(CLI::App& app) {
       args->values[name] = value;
     }, help);
   }
-  command->add_option("--set", args->overrides, "override NODE.PARAM=VALUE of the nodes points, mesh and render")->take_all();
+  command->add_option("--set", args->overrides, "override NODE.PARAM=VALUE of the render node (and, for a mesh, of points and mesh)")->take_all();
   command->add_option("--threads,-j", args->threads, "worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   command->add_option("--progress", args->progress, "auto, tty, json or none")
       ->check(CLI::IsMember({"auto", "tty", "json", "none"}));

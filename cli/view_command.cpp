@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/geometry/io/mesh_file.hpp"
-#include "pcflow/geometry/io/read_points.hpp"
+#include "pcflow/geometry/io/scene_file.hpp"
 #include "pcflow/runtime/html_viewer.hpp"
 
 namespace pcflow::cli {
@@ -22,15 +22,19 @@ struct ViewArgs {
   char up = 'z';
 };
 
-// A file's points and every column; its triangles too when it has faces.
-ViewerLayer readLayer(const std::string& file, const std::string& name) {
-  ViewerLayer layer = viewerLayer(name, readPoints(file));
-  if (fileHasFaces(file)) {
-    TriangleMesh mesh = readMesh(file);
-    for (const auto& warning : mesh.warnings) std::cerr << "warning: " << file << ": " << warning << '\n';
-    layer.triangles = std::move(mesh.triangles);
+// A file's clouds (geometry/io/scene_file.hpp) with every column, and the
+// triangles of a mesh file.
+std::vector<ViewerLayer> readLayers(const std::string& file, const std::string& name) {
+  std::vector<SceneCloud> clouds = readSceneFile(file);
+  std::vector<ViewerLayer> layers;
+  for (auto& cloud : clouds) {
+    for (const auto& warning : cloud.table.warnings) std::cerr << "warning: " << cloud.name << ": " << warning << '\n';
+    for (const auto& note : cloud.notes) std::cerr << "note: " << cloud.name << ": " << note << '\n';
+    const bool mesh = cloud.table.faceCount() > 0;
+    layers.push_back(viewerLayer(clouds.size() == 1 ? name : cloud.name, cloud.table));
+    if (mesh) layers.back().triangles = readMesh(file).triangles;
   }
-  return layer;
+  return layers;
 }
 
 int view(const ViewArgs& args) {
@@ -41,7 +45,7 @@ int view(const ViewArgs& args) {
   for (const auto& file : args.files) {
     const std::string name = std::filesystem::path(file).filename().string();
     try {
-      layers.push_back(readLayer(file, names.count(name) > 1 ? file : name));
+      for (auto& layer : readLayers(file, names.count(name) > 1 ? file : name)) layers.push_back(std::move(layer));
     } catch (const std::exception& e) {
       std::cerr << "pcflow view: " << e.what() << '\n';
       return kRuntimeError;
@@ -69,7 +73,7 @@ int view(const ViewArgs& args) {
 Command addViewCommand(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* command = app.add_subcommand("view", "Write point and mesh files as one self-contained HTML 3D viewer");
-  command->add_option("files", args->files, "files ReadPoints reads; PLY/OFF/OBJ faces are shown as meshes")->required();
+  command->add_option("files", args->files, "files ReadPoints reads (PLY/OFF/OBJ faces shown as meshes), .normals files, Scanalyze .conf files (a layer per scan)")->required();
   command->add_option("-o,--output", args->output, "the HTML page (default: view.html)");
   command->add_option("--budget", args->budget, "points embedded at most, over all files (default: 2000000)")
       ->check(CLI::PositiveNumber);

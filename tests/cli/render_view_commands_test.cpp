@@ -79,14 +79,13 @@ TEST_CASE("pcflow view writes one page with every file as a layer", "[cli][viewe
   CHECK(!std::filesystem::exists(work / "v2.html"));
 }
 
-TEST_CASE("pcflow render and view work on every point and mesh file of the shared data", "[cli][render][viewer]") {
+TEST_CASE("pcflow render and view work on every file of the shared data", "[cli][render][viewer]") {
   PCFLOW_REQUIRE_DATA(data);
   pcflow::test::TempDir work;
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(data)) {
-    const std::string extension = entry.path().extension().string();
-    // bun.conf (scan poses), README.md and bunny100k.normals (a column file for AttachColumns) hold no points
-    if (extension == ".conf" || extension == ".md" || extension == ".normals") continue;
+    // every file but the README: bun.conf draws its scans aligned, bunny100k.normals the points it belongs to
+    if (entry.path().extension() == ".md") continue;
     INFO(entry.path());
     const std::string png = (work / (entry.path().filename().string() + ".png")).string();
     const auto render = runCli({"render", entry.path().string(), "-o", png, "--size", "[240, 180]", "--progress", "none"});
@@ -98,5 +97,5 @@ TEST_CASE("pcflow render and view work on every point and mesh file of the share
     CHECK(std::filesystem::file_size(html) > 10'000);
     ++files;
   }
-  CHECK(files >= 10);
+  CHECK(files >= 12);
 }
