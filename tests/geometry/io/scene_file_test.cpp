@@ -21,7 +21,7 @@ const ColumnData* column(const PointTable& table, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("a point file gets its sibling .normals; a .normals file gives its points", "[io]") {
+TEST_CASE("a point file gets its sibling .normals, and a .normals file gives its points", "[io]") {
   TempDir dir;
   writeFile(dir / "scan.xyz", "0 0 0\n1 0 0\n");
   writeFile(dir / "scan.normals", "0 0 1\n0 1 0\n");
