@@ -1,8 +1,9 @@
 // pcflow docs [DIR]: the node reference DIR/nodes.md and one page per node
 // type, DIR/nodes/<Type>.md, with the picture its example pipeline
 // DIR/examples/<Type>.yaml renders; and DIR/demo.png, the README's picture of
-// pipelines/demo.yaml. For pcflow's developers: the docs test runs it with
-// --check.
+// pipelines/demo.yaml. For pcflow's developers, from the repository root
+// (the examples name their data files from there): the docs test runs it
+// with --check.
 #include <unistd.h>
 
 #include <iostream>
@@ -62,7 +63,10 @@ class DocsWriter {
   void picture(const fs::path& file, const fs::path& fresh) {
     if (samePicture(file, fresh)) return;
     stale_.push_back(file);
-    if (!check_) fs::copy_file(fresh, file, fs::copy_options::overwrite_existing);
+    if (check_) return;
+    AtomicFile out(file);
+    out.stream() << readText(fresh);
+    out.commit();
   }
   const std::vector<fs::path>& stale() const { return stale_; }
 
@@ -118,7 +122,7 @@ int docs(const DocsArgs& args) {
   DocsWriter writer(dir, args.check);
   int status = kOk;
   try {
-    fs::create_directories(dir / "nodes");
+    if (!args.check) fs::create_directories(dir / "nodes");
     const Registry& registry = builtinRegistry();
     writer.text(dir / "nodes.md", nodeReferenceMarkdown(registry));
     renderDemo(dir, scratch / "demo", scratch / "demo.png");

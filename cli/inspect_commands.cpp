@@ -123,6 +123,10 @@ Command addGraphCommand(CLI::App& app) {
   return [args] {
     auto pipeline = loadOrReport(args->pipeline, args->overrides);
     if (!pipeline) return int(kInvalid);
+    if (args->format == "mermaid" && args->explain) {
+      std::cerr << "graph --explain: use --format dot, svg or png\n";
+      return int(kInvalid);
+    }
     std::map<std::string, NodeDecoration> decorations;
     if (args->explain) {
       const std::filesystem::path root = args->cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args->cacheDir);
@@ -133,10 +137,6 @@ Command addGraphCommand(CLI::App& app) {
         return int(kRuntimeError);
       }
       for (const auto& record : *records) decorations[record.id] = decorationOf(record);
-    }
-    if (args->format == "mermaid" && args->explain) {
-      std::cerr << "graph --explain: use --format dot, svg or png\n";
-      return int(kInvalid);
     }
     std::string text = args->format == "mermaid" ? pipelineToMermaid(*pipeline) : pipelineToDot(*pipeline, decorations);
     if (args->format == "svg" || args->format == "png") text = runGraphviz(text, args->format);

@@ -1,6 +1,6 @@
-// pcflow render FILE: a mesh file through ReadPoints and ReadMesh into a
-// Render node, any other file (geometry/io/scene_file.hpp) as a cloud bound
-// to an Input node; every Render parameter is an option.
+// pcflow render FILE: the file's cloud (geometry/io/scene_file.hpp) bound to
+// an Input node, and its mesh from ReadMesh, into a Render node; every Render
+// parameter is an option.
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -24,23 +24,18 @@ struct RenderArgs {
   std::string progress = "auto";
 };
 
-// The in-memory pipeline: a mesh file read by ReadPoints and ReadMesh, or a
-// cloud bound to `points`. Paths are written as JSON strings, which YAML
-// reads back verbatim.
-std::string renderPipeline(const RenderArgs& args, bool mesh) {
-  const std::string file = nlohmann::json(args.file).dump();
-  std::string yaml = "pcflow: 1\nname: render\nnodes:\n";
-  if (mesh) {
-    yaml += "  points: { type: ReadPoints, params: { path: " + file + " } }\n";
-    yaml += "  mesh: { type: ReadMesh, params: { path: " + file + " } }\n";
-  } else {
-    yaml += "  points: { type: Input }\n";
-  }
+// The in-memory pipeline: the cloud bound to `points` (normals attached,
+// invalid points dropped: geometry/io/scene_file.hpp), and for a mesh file
+// ReadMesh on the file it came from. Paths are written as JSON strings,
+// which YAML reads back verbatim.
+std::string renderPipeline(const RenderArgs& args, const std::optional<std::filesystem::path>& meshFile) {
+  std::string yaml = "pcflow: 1\nname: render\nnodes:\n  points: { type: Input }\n";
+  if (meshFile) yaml += "  mesh: { type: ReadMesh, params: { path: " + nlohmann::json(meshFile->string()).dump() + " } }\n";
   yaml += "  render:\n    type: Render\n";
-  yaml += mesh ? "    in: { points: points, mesh: mesh }\n" : "    in: { points: points }\n";
+  yaml += meshFile ? "    in: { points: points, mesh: mesh }\n" : "    in: { points: points }\n";
   yaml += "    params:\n      path: " + nlohmann::json(args.output).dump() + "\n";
   // a mesh file shows its surface, coloured through its vertices
-  if (mesh && !args.values.count("draw_points")) yaml += "      draw_points: false\n";
+  if (meshFile && !args.values.count("draw_points")) yaml += "      draw_points: false\n";
   return yaml;
 }
 
@@ -68,7 +63,9 @@ int render(RenderArgs args) {
     std::cerr << "pcflow render: " << e.what() << '\n';
     return kRuntimeError;
   }
-  const bool mesh = clouds.size() == 1 && clouds.front().table.faceCount() > 0;
+  // a mesh, unless a .conf moved it (ReadMesh would read it where it was)
+  std::optional<std::filesystem::path> meshFile;
+  if (clouds.size() == 1 && clouds.front().table.faceCount() > 0 && !clouds.front().moved) meshFile = clouds.front().source;
   for (const auto& cloud : clouds) {
     for (const auto& warning : cloud.table.warnings) std::cerr << "warning: " << cloud.name << ": " << warning << '\n';
     for (const auto& note : cloud.notes) std::cerr << "note: " << cloud.name << ": " << note << '\n';
@@ -78,7 +75,7 @@ int render(RenderArgs args) {
   overrides.insert(overrides.end(), args.overrides.begin(), args.overrides.end());
   std::optional<Pipeline> pipeline;
   try {
-    pipeline = loadPipelineText(renderPipeline(args, mesh), builtinRegistry(),
+    pipeline = loadPipelineText(renderPipeline(args, meshFile), builtinRegistry(),
                                 {.overrides = overrides, .displayName = "pcflow render " + args.file});
   } catch (const PipelineError& error) {
     for (const auto& diagnostic : error.diagnostics()) std::cerr << diagnostic.text() << '\n';
@@ -87,7 +84,7 @@ int render(RenderArgs args) {
   Runtime runtime(builtinRegistry(), {});  // one picture: nothing worth caching
   const std::unique_ptr<ProgressListener> progress = makeProgress(args.progress);
   RunOptions options{.threads = args.threads, .useCache = false, .progress = progress.get()};
-  if (!mesh) options.bindings["points"] = Value::of(mergedCloud(std::move(clouds)));
+  options.bindings["points"] = Value::of(mergedCloud(std::move(clouds)));
   const RunResult result = runInterruptibly(runtime, *pipeline, options);
   if (result.cancelled()) return kInterrupted;
   if (!result.ok()) {
@@ -126,7 +123,7 @@ Command addRenderCommand(CLI::App& app) {
       args->values[name] = value;
     }, help);
   }
-  command->add_option("--set", args->overrides, "override NODE.PARAM=VALUE of the render node (and, for a mesh, of points and mesh)")->take_all();
+  command->add_option("--set", args->overrides, "override NODE.PARAM=VALUE of the render node (and, for a mesh file, of mesh)")->take_all();
   command->add_option("--threads,-j", args->threads, "worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   command->add_option("--progress", args->progress, "auto, tty, json or none")
       ->check(CLI::IsMember({"auto", "tty", "json", "none"}));

@@ -28,11 +28,11 @@ std::vector<ViewerLayer> readLayers(const std::string& file, const std::string& 
   std::vector<SceneCloud> clouds = readSceneFile(file);
   std::vector<ViewerLayer> layers;
   for (auto& cloud : clouds) {
-    for (const auto& warning : cloud.table.warnings) std::cerr << "warning: " << cloud.name << ": " << warning << '\n';
     for (const auto& note : cloud.notes) std::cerr << "note: " << cloud.name << ": " << note << '\n';
-    const bool mesh = cloud.table.faceCount() > 0;
     layers.push_back(viewerLayer(clouds.size() == 1 ? name : cloud.name, cloud.table));
-    if (mesh) layers.back().triangles = readMesh(file).triangles;
+    TriangleMesh mesh = triangulate(std::move(cloud.table));
+    for (const auto& warning : mesh.warnings) std::cerr << "warning: " << cloud.name << ": " << warning << '\n';
+    layers.back().triangles = std::move(mesh.triangles);
   }
   return layers;
 }
@@ -51,11 +51,11 @@ int view(const ViewArgs& args) {
       return kRuntimeError;
     }
   }
-  std::size_t total = 0;
+  std::size_t total = 0, shown = 0;
   for (const auto& layer : layers) total += layer.positions.size();
   try {
-    const std::string html =
-        viewerHtml(layers, {.pointBudget = args.budget, .title = args.title, .upAxis = args.up, .colorBy = args.color});
+    const std::string html = viewerHtml(
+        layers, {.pointBudget = args.budget, .title = args.title, .upAxis = args.up, .colorBy = args.color}, &shown);
     AtomicFile out(args.output);
     out.stream() << html;
     out.commit();
@@ -64,7 +64,7 @@ int view(const ViewArgs& args) {
     return kRuntimeError;
   }
   std::cout << "wrote " << args.output << " (" << layers.size() << (layers.size() == 1 ? " layer, " : " layers, ")
-            << std::min(total, args.budget) << " of " << total << " points)\n";
+            << shown << " of " << total << " points)\n";
   return kOk;
 }
 

@@ -29,6 +29,11 @@ std::string trim(const std::string& text) {
   return text.substr(begin, end - begin + 1);
 }
 
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
 const char* unitName(LengthUnit unit) {
   switch (unit) {
     case LengthUnit::absolute: return "absolute";
@@ -250,7 +255,7 @@ ParamValue Param::parse(const ParamText& written) const {
     throw ParamError("expected a single value, got a list", "'" + name_ + "' is " + typeDescription());
   if (isList && !written.isList)
     for (const auto& [name, values] : presets_)
-      if (trim(written.scalar) == name) return values;
+      if (lowercase(trim(written.scalar)) == name) return values;
   if (isList) {
     // a single scalar is a list of one
     std::vector<std::string> items = written.isList ? written.items : std::vector<std::string>{written.scalar};
@@ -275,8 +280,7 @@ ParamValue Param::parse(const ParamText& written) const {
     case ParamKind::integer: return static_cast<std::int64_t>(parseNumber(text, true));
     case ParamKind::real: return parseNumber(text, false);
     case ParamKind::boolean: {
-      std::string lower = text;
-      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      const std::string lower = lowercase(text);
       if (lower == "true" || lower == "yes" || lower == "on") return true;
       if (lower == "false" || lower == "no" || lower == "off") return false;
       // a hint like every other kind's (diagnostics promise one per error)

@@ -37,7 +37,7 @@ static NodeSpec renderSpec() {
                  .preset("top", {top.azimuth, top.elevation})
                  .def("iso")
                  .doc("iso | front | side | top, or [azimuth, elevation] in degrees (z up; front looks along +y)"))
-      .param(Param::integers("size").size(2).min(16).max(kMaxImageSide).def(std::vector<std::int64_t>{1024, 768}).doc("[width, height] in pixels"))
+      .param(Param::integers("size").size(2).min(16).max(8192).def(std::vector<std::int64_t>{1024, 768}).doc("[width, height] in pixels"))
       .param(Param::length("splat", LengthUnit::pixels)
                  .above(0)
                  .allowAuto("2 point spacings (estimated on at most 100k points)")
@@ -75,7 +75,8 @@ void setSplatRadius(NodeContext& context, const PointCloud& cloud, PointStyle& s
     const double diameter = resolveLength(context, "splat", cloud, [&] {
       return 2 * estimateSpacing(cloud.positions(), {.maxPoints = 100'000});
     });
-    style.worldRadius = diameter / 2;
+    if (diameter > 0) style.worldRadius = diameter / 2;
+    else context.warn("splat: the length is 0 for this cloud; drew " + std::to_string(2 * style.radiusPixels) + "-pixel disks");
   } catch (const std::invalid_argument& e) {  // too few distinct points for a spacing
     if (splat.unit != LengthUnit::automatic) throw;
     style.radiusPixels = 2;

@@ -1,5 +1,7 @@
 #include "pcflow/runtime/html_viewer.hpp"
 
+#include "pcflow/geometry/render/attribute_colors.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -125,7 +127,6 @@ const char* kindName(ColumnKind kind) {
   return "scalar";
 }
 
-bool isColourName(const std::string& name) { return name == "color" || name == "colour" || name == "rgb"; }
 
 // One entry of the page's "colour by" list, with the shown values of every
 // layer that has it.
@@ -150,14 +151,32 @@ Selection selectLayer(const ViewerLayer& layer, std::size_t share) {
     if (share >= count) selection.triangles = layer.triangles;
     return selection;
   }
-  // A mesh keeps the same fraction of its triangles, and the vertices they use.
-  const auto keep = static_cast<std::size_t>(static_cast<double>(layer.triangles.size()) *
-                                             static_cast<double>(share) / static_cast<double>(count));
-  const std::vector<std::size_t> kept = strideSample(layer.triangles.size(), std::max<std::size_t>(keep, 1));
+  // A mesh keeps a stride sample of its triangles and the vertices they use:
+  // as many triangles as keep the vertices within the share. The fraction
+  // share / count of the triangles is a first guess; a sparse sample shares
+  // fewer vertices, so the guess shrinks until it fits (a triangle brings at
+  // most 3 vertices, so share / 3 triangles always do).
   constexpr Index kUnused = std::numeric_limits<Index>::max();
-  std::vector<Index> renumbered(count, kUnused);
-  for (const std::size_t t : kept)
-    for (const Index v : layer.triangles[t]) renumbered[v] = 0;
+  std::vector<Index> renumbered;
+  std::vector<std::size_t> kept;
+  auto usedVertices = [&](std::size_t keep) {
+    kept = strideSample(layer.triangles.size(), std::max<std::size_t>(keep, 1));
+    renumbered.assign(count, kUnused);
+    std::size_t used = 0;
+    for (const std::size_t t : kept)
+      for (const Index v : layer.triangles[t])
+        if (renumbered[v] == kUnused) {
+          renumbered[v] = 0;
+          ++used;
+        }
+    return used;
+  };
+  auto keep = static_cast<std::size_t>(static_cast<double>(layer.triangles.size()) * static_cast<double>(share) /
+                                       static_cast<double>(count));
+  for (std::size_t used = usedVertices(keep); used > share && keep > 1; used = usedVertices(keep))
+    keep = std::min(keep - 1, std::max(share / 3, static_cast<std::size_t>(static_cast<double>(keep) *
+                                                                          static_cast<double>(share) /
+                                                                          static_cast<double>(used) * 0.98)));
   for (std::size_t v = 0; v < count; ++v) {
     if (renumbered[v] == kUnused) continue;
     renumbered[v] = static_cast<Index>(selection.vertices.size());
@@ -261,7 +280,7 @@ ViewerLayer viewerLayer(std::string name, const PointTable& table) {
   return layer;
 }
 
-std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptions& options) {
+std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptions& options, std::size_t* shownPoints) {
   if (options.upAxis != 'x' && options.upAxis != 'y' && options.upAxis != 'z')
     throw std::invalid_argument(std::string("viewerHtml: upAxis must be x, y or z, not '") + options.upAxis + "'");
   for (const auto& layer : layers) validate(layer);
@@ -308,7 +327,7 @@ std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptio
         values.reserve(3 * shown.size());
         for (const std::size_t i : shown)
           for (std::size_t c = 0; c < 3; ++c) values.push_back(column.values[3 * i + c]);
-        addValues(column.name, isColourName(column.name) ? ColumnKind::rgb : ColumnKind::direction, l,
+        addValues(column.name, isColorColumnName(column.name) ? ColumnKind::rgb : ColumnKind::direction, l,
                   std::move(values));
         continue;
       }
@@ -331,10 +350,7 @@ std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptio
       entry.update(scalarStats(column));
       offset = entry["offset"].get<double>();
     } else if (column.kind == ColumnKind::rgb) {
-      // 0..1, or 0..255 (8-bit colours) when any value exceeds 1
-      for (const auto& [layer, values] : column.values)
-        for (const double v : values)
-          if (v > 1) rgbScale = 255;
+      for (const auto& [layer, values] : column.values) rgbScale = std::max(rgbScale, colorColumnScale(values));
     }
     offsets.push_back(offset);
     rgbScales.push_back(rgbScale);
@@ -397,6 +413,7 @@ std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptio
                      {"shown", totalShown},
                      {"columns", std::move(columnsJson)},
                      {"layers", std::move(layersJson)}};
+  if (shownPoints) *shownPoints = totalShown;
   const std::string escapedTitle = htmlEscape(title), count = htmlEscape(countText(totalShown, totalPoints));
   const std::string json = scriptSafeJson(data);
   return fillTemplate(viewer_assets::html, {{"title", escapedTitle},

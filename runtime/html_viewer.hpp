@@ -35,7 +35,7 @@ struct ViewerLayer {
 
 struct ViewerOptions {
   // Points embedded in all, shared across layers in proportion to their sizes
-  // (a mesh counts its vertices). The page shows "showing 2,000,000 of
+  // (a mesh counts the vertices it embeds). The page shows "showing 2,000,000 of
   // 10,000,000 points".
   std::size_t pointBudget = 2'000'000;
   std::string title = {};  // empty: the layer names
@@ -52,8 +52,9 @@ struct ViewerOptions {
 // from the origin (UTM offsets of 10^6) keep their float precision. Scalar
 // columns are embedded relative to the middle of their range, for the same
 // reason. A cloud over its share of the budget keeps strideSample(n, share)
-// of its points; a mesh over its share keeps that fraction of its triangles
-// (strideSample on the triangle list) and the vertices they use.
+// of its points; a mesh over its share keeps a strideSample of its
+// triangles, as many as keep the vertices they use within the share (at
+// least one triangle).
 //
 // The page reports its outcome in <div id="pcflow-status" data-state=...>:
 // "ready" once the first frame is drawn, "error" (with the message, also shown
@@ -64,7 +65,9 @@ struct ViewerOptions {
 // Throws std::invalid_argument for a triangle index outside its layer, a
 // column whose size is not width * positions, a width below 1, or an upAxis
 // other than x, y, z.
-std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptions& options = {});
+// *shownPoints, when given, receives the number of points embedded.
+std::string viewerHtml(const std::vector<ViewerLayer>& layers, const ViewerOptions& options = {},
+                       std::size_t* shownPoints = nullptr);
 
 // A point file's table as a layer: its positions and every column.
 ViewerLayer viewerLayer(std::string name, const PointTable& table);

@@ -10,6 +10,10 @@ bool fileHasFaces(const std::filesystem::path& file) { return readPoints(file).f
 TriangleMesh readMesh(const std::filesystem::path& file) {
   PointTable table = readPoints(file);
   if (table.faceCount() == 0) throw FormatError(file.string(), "the file holds no faces");
+  return triangulate(std::move(table));
+}
+
+TriangleMesh triangulate(PointTable table) {
   TriangleMesh mesh;
   mesh.vertices = std::move(table.positions);
   mesh.warnings = std::move(table.warnings);

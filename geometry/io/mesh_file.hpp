@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pcflow/geometry/io/point_table.hpp"
 #include "pcflow/geometry/types.hpp"
 
 namespace pcflow {
@@ -24,5 +25,8 @@ bool fileHasFaces(const std::filesystem::path& file);
 // dropped with a warning. FormatError when the file cannot be read or has no
 // faces.
 TriangleMesh readMesh(const std::filesystem::path& file);
+
+// The same for a table already read (its faces may be empty: no triangles).
+TriangleMesh triangulate(PointTable table);
 
 }  // namespace pcflow

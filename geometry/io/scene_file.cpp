@@ -26,7 +26,13 @@ void attachSiblingNormals(const fs::path& file, SceneCloud& cloud) {
   normals.replace_extension(".normals");
   std::error_code error;
   if (!fs::exists(normals, error) || hasColumn(table, "normal")) return;
-  std::vector<ColumnData> columns = readColumnsText(normals, {"nx", "ny", "nz"});
+  std::vector<ColumnData> columns;
+  try {
+    columns = readColumnsText(normals, {"nx", "ny", "nz"});
+  } catch (const FormatError& e) {
+    table.warnings.push_back(std::string(e.what()) + ": not attached");
+    return;
+  }
   if (columns.size() != 1 || columns[0].values.size() != 3 * table.positions.size()) {
     table.warnings.push_back(normals.filename().string() + " has not one row per point: not attached");
     return;
@@ -36,7 +42,7 @@ void attachSiblingNormals(const fs::path& file, SceneCloud& cloud) {
 }
 
 SceneCloud readPointFile(const fs::path& file) {
-  SceneCloud cloud{file.filename().string(), readPoints(file)};
+  SceneCloud cloud{file.filename().string(), file, readPoints(file, {.dropInvalid = true})};
   attachSiblingNormals(file, cloud);
   return cloud;
 }
@@ -52,6 +58,7 @@ std::vector<SceneCloud> readConf(const fs::path& file) {
     }
     SceneCloud cloud = readPointFile(scan.file);
     for (Vec3& p : cloud.table.positions) p = scan.apply(p);
+    cloud.moved = true;
     // the normals turn with the scan
     for (ColumnData& column : cloud.table.columns)
       if (column.name == "normal")

@@ -8,7 +8,9 @@
 //                  that exists, moved into the model's frame
 //
 // A point file with a sibling STEM.normals of one row per point, and no
-// normals of its own, gets them as its `normal` column.
+// normals of its own, gets them as its `normal` column. Points with a
+// non-finite coordinate are dropped, with a warning: what is shown is what
+// can be.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -20,8 +22,10 @@ namespace pcflow {
 
 struct SceneCloud {
   std::string name;  // the file name (a scan's, for a .conf)
+  std::filesystem::path source;  // the point file read
   PointTable table;  // faces kept, as readPoints keeps them
   std::vector<std::string> notes = {};  // what was attached from elsewhere
+  bool moved = false;                   // positions (and normals) moved by a .conf pose
 };
 
 // One cloud, or one per scan found for a .conf; what was skipped is said in

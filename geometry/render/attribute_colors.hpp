@@ -26,9 +26,16 @@ struct AttributeColors {
   std::optional<ColorbarOptions> colorbar;   // colormap only: labelled `name`
 };
 
-// `values` holds `width` doubles per point, point-major. Non-finite entries
-// get kInvalidValueColor (counted on the colorbar). std::invalid_argument for
+// `values` holds `width` doubles per point, point-major. Points with a
+// non-finite value (or a zero vector, for a normal map) get
+// options.invalidColor; for a scalar the colorbar counts them. std::invalid_argument for
 // a width other than 1 or 3, or a size that is not a multiple of it.
+// A 3-vector column named color, colour or rgb holds colours.
+bool isColorColumnName(const std::string& name);
+// What a colour column's values are out of: 255 when any finite value
+// exceeds 1 (8-bit colours), else 1.
+double colorColumnScale(std::span<const double> values);
+
 AttributeColors attributeColors(const std::string& name, int width, std::span<const double> values,
                                 const ColorizeOptions& options = {}, std::optional<Vec3> towards = {});
 

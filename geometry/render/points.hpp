@@ -9,6 +9,9 @@
 // than a pixel do not vanish). Its depth is the point's, constant over the
 // disk. The nearest splat wins a pixel; at equal depth the lower point index
 // does, so the picture does not depend on the order or the thread count.
+// With PointStyle::fillGaps (the default) a pixel may then take a
+// neighbouring pixel's point, where a far surface showed through a gap
+// between near splats: see there.
 //
 // Shading (PointShading::automatic picks the first that applies):
 //   lambert  points with normals: colour × (ambient + (1 - ambient) |n·v|),

@@ -12,7 +12,7 @@
   // Shades of layers with no colour column; Okabe-Ito, first a neutral grey.
   const LAYER_SHADES = [[200, 200, 200], [230, 159, 0], [86, 180, 233], [0, 158, 115],
     [240, 228, 66], [0, 114, 178], [213, 94, 0], [204, 121, 167]];
-  const MISSING_SHADE = [90, 90, 90];  // NaN in a scalar column
+  const MISSING_SHADE = [80, 80, 80];  // NaN in a scalar column: kInvalidValueColor, as in Render
   // Colormaps as evenly spaced stops, interpolated linearly into 256 entries.
   const COLORMAP_STOPS = {
     viridis: [[68, 1, 84], [72, 40, 120], [62, 74, 137], [49, 104, 142], [38, 130, 142],

@@ -70,13 +70,32 @@ TEST_CASE("pcflow view writes one page with every file as a layer", "[cli][viewe
                               (work / "view.html").string(), "--budget", "1000"});
   INFO(result.err);
   REQUIRE(result.exitCode == 0);
-  CHECK_THAT(result.out, Catch::Contains("2 layers, 1000 of 2003 points"));
+  // the torus keeps its share of 998, the triangle (share 2) its one triangle
+  CHECK_THAT(result.out, Catch::Contains("2 layers, 1001 of 2003 points"));
   const std::string html = pcflow::test::readFile(work / "view.html");
+  CHECK_THAT(html, Catch::Contains("showing 1,001 of 2,003 points"));
   CHECK_THAT(html, Catch::Contains("torus.ply") && Catch::Contains("tri.off") && Catch::Contains("height"));
   CHECK(html.find("<script src") == std::string::npos);  // nothing loaded from elsewhere
   const auto missing = runCli({"view", (work / "nope.ply").string(), "-o", (work / "v2.html").string()});
   CHECK(missing.exitCode == 1);
   CHECK(!std::filesystem::exists(work / "v2.html"));
+}
+
+TEST_CASE("pcflow render and view draw a mesh from a .normals file next to it, with those normals", "[cli][render][viewer]") {
+  pcflow::test::TempDir work;
+  std::string normals;
+  for (int i = 0; i < 4; ++i) normals += "0 0 1\n";
+  pcflow::test::writeFile(work / "quad.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+  pcflow::test::writeFile(work / "quad.normals", normals);
+  const auto render = runCli({"render", (work / "quad.normals").string(), "-o", (work / "quad.png").string(), "--color",
+                              "normal", "--progress", "none"});
+  INFO(render.err);
+  CHECK(render.exitCode == 0);
+  CHECK_THAT(render.err, Catch::Contains("normals attached from quad.normals"));
+  const auto view = runCli({"view", (work / "quad.normals").string(), "-o", (work / "quad.html").string()});
+  INFO(view.err);
+  CHECK(view.exitCode == 0);
+  CHECK_THAT(pcflow::test::readFile(work / "quad.html"), Catch::Contains("\"shownTriangles\":2"));
 }
 
 TEST_CASE("pcflow render and view work on every file of the shared data", "[cli][render][viewer]") {

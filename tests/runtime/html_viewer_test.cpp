@@ -181,14 +181,18 @@ TEST_CASE("viewerHtml: layers share the point budget in proportion, and the page
   CHECK(viewerHtml({small}).find("showing 10,000 points") != std::string::npos);
 }
 
-TEST_CASE("viewerHtml: a mesh over its share keeps that fraction of its triangles, renumbered", "[viewer]") {
+TEST_CASE("viewerHtml: a mesh over its share keeps the triangles whose vertices fit it, renumbered", "[viewer]") {
   const ViewerLayer mesh = sheet(40, 0);  // 1681 vertices, 3200 triangles
   const nlohmann::json data = pageData(viewerHtml({mesh}, {.pointBudget = 420}));
   const auto& layer = data["layers"][0];
   CHECK(layer["points"] == 1681);
   CHECK(layer["triangles"] == 3200);
-  CHECK(layer["shownTriangles"] == 3200 * 420 / 1681);
+  // A stride sample of the triangles shares few vertices (up to 3 each): the
+  // vertices stay within the budget and use most of it.
   const std::size_t shown = layer["shown"];
+  CHECK(shown <= 420);
+  CHECK(shown >= 400);
+  CHECK(layer["shownTriangles"] >= 420 / 3);
   const std::string indices = base64Decode(layer["indices"].get<std::string>());
   REQUIRE(indices.size() == 12 * layer["shownTriangles"].get<std::size_t>());
   std::set<std::uint32_t> used;
