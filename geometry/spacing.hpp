@@ -1,6 +1,7 @@
 // The mean point spacing s of a cloud, the unit of `N spacing` lengths
 // (DESIGN.md, "Nodes").
 #pragma once
+#include <cmath>
 #include <cstddef>
 
 #include "pcflow/geometry/types.hpp"
@@ -43,5 +44,12 @@ struct SpacingOptions {
 // fewer than k + 1 points, or fewer than k + 1 distinct finite positions
 // (all points identical, say).
 double estimateSpacing(Positions points, const SpacingOptions& options = {});
+
+// The radius whose disk holds about `neighbors` points of a surface of
+// spacing s: pi r^2 = neighbors s^2 (the definition above), so 2 spacings
+// hold 4 pi = 12.6. RadiusGraph's `radius: auto`.
+inline double radiusForNeighbors(double spacing, double neighbors) {
+  return spacing * std::sqrt(neighbors / 3.14159265358979323846);
+}
 
 }  // namespace pcflow

@@ -12,6 +12,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addSample(registry);
   nodes::addAddNoise(registry);
   nodes::addKnn(registry);
+  nodes::addRadiusGraph(registry);
   nodes::addPcaFrame(registry);
   nodes::addCompare(registry);
   nodes::addWritePoints(registry);

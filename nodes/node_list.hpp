@@ -12,6 +12,7 @@ void addAttachColumns(Registry& registry);
 void addSample(Registry& registry);
 void addAddNoise(Registry& registry);
 void addKnn(Registry& registry);
+void addRadiusGraph(Registry& registry);
 void addPcaFrame(Registry& registry);
 void addCompare(Registry& registry);
 void addWritePoints(Registry& registry);
