@@ -14,6 +14,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addKnn(registry);
   nodes::addRadiusGraph(registry);
   nodes::addPcaFrame(registry);
+  nodes::addOrientNormals(registry);
   nodes::addCompare(registry);
   nodes::addWritePoints(registry);
   nodes::addWriteTable(registry);

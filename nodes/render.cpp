@@ -25,7 +25,7 @@ static NodeSpec renderSpec() {
       .requireAnyInput({"points", "mesh"})
       .param(Param::outputPath("path").doc("the PNG to write; its folder is created"))
       .param(Param::text("color").def("none").doc(
-          "a column of `points`: a scalar through `colormap` with a colorbar; `normal` (any other 3-vector) as a "
+          "a column of `points` (or `NAME[i]`, one component of it): a scalar through `colormap` with a colorbar; `normal` (any other 3-vector) as a "
           "normal map, flipped toward the viewer (PCA normals have no sign); `color`/`rgb` as is. none: grey, shaded by the normals when there are some"))
       .param(Param::choice("colormap", {"viridis", "coolwarm", "gray"}).def("viridis").doc("for scalar colours"))
       .param(Param::reals("range").size(2).preset("auto", {}).def("auto").doc(
@@ -84,6 +84,23 @@ void setSplatRadius(NodeContext& context, const PointCloud& cloud, PointStyle& s
   }
 }
 
+// `NAME[i]`: component i of a vector column, as a scalar; nullopt when the
+// name has no such form or the cloud has a column of that very name.
+std::optional<std::vector<double>> columnComponent(const PointCloud& cloud, const std::string& name) {
+  const std::size_t open = name.rfind('[');
+  if (open == std::string::npos || name.back() != ']' || cloud.has(name)) return std::nullopt;
+  const Column* column = cloud.find(name.substr(0, open));
+  const std::string digits = name.substr(open + 1, name.size() - open - 2);
+  if (!column || digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  const int component = std::stoi(digits);
+  if (component >= column->width())
+    throw std::invalid_argument("color: column '" + column->name() + "' has " + std::to_string(column->width()) +
+                                " components, so '" + name + "' is not one");
+  std::vector<double> values(cloud.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = column->at(i, component);
+  return values;
+}
+
 // The mesh vertices' colours from the cloud's: through origin, or one to
 // one when the mesh has as many vertices as the cloud has points.
 std::vector<Rgb> meshVertexColors(const Mesh& mesh, const std::vector<Rgb>& pointColors) {
@@ -136,9 +153,13 @@ static void runRender(NodeContext& context) {
   std::optional<AttributeColors> colors;
   if (colorColumn != "none") {
     if (!cloud) throw std::invalid_argument("color: '" + colorColumn + "' names a column of `points`, which is not wired");
-    const Column& column = cloud->column(colorColumn);
     const Vec3 towardsViewer = -viewBasis(options.view).forward;
-    colors = attributeColors(colorColumn, column.width(), column.values(), colorizeOptions(context), towardsViewer);
+    if (const auto component = columnComponent(*cloud, colorColumn))
+      colors = attributeColors(colorColumn, 1, *component, colorizeOptions(context));
+    else {
+      const Column& column = cloud->column(colorColumn);
+      colors = attributeColors(colorColumn, column.width(), column.values(), colorizeOptions(context), towardsViewer);
+    }
     options.colorbar = colors->colorbar;
   }
 

@@ -71,6 +71,14 @@ TEST_CASE("Render draws a sampled sphere into a PNG of the asked size", "[nodes]
   CHECK(drawn < 20'000);
 }
 
+TEST_CASE("Render colours by one component of a vector column, NAME[i]", "[nodes][render]") {
+  test::TempDir work;
+  test::runPipeline(spherePipeline(work / "z.png", ", color: \"normal[2]\""));
+  test::runPipeline(spherePipeline(work / "x.png", ", color: \"normal[0]\""));
+  // two scalar pictures, each with a colorbar: the components differ, so do they
+  CHECK(readPng(work / "z.png").pixels != readPng(work / "x.png").pixels);
+}
+
 TEST_CASE("Render gives the same bytes at 1 and 2 threads", "[nodes][render]") {
   test::TempDir work;
   test::runPipeline(spherePipeline(work / "one.png", ", color: kmax"), {.threads = 1});
@@ -143,5 +151,6 @@ TEST_CASE("Render reports a missing input, an unknown column and a bad view", "[
   CHECK_THAT(test::runError(spherePipeline(work / "a.png", ", color: curvature")),
              Catch::Contains("curvature") && Catch::Contains("mean_curvature"));
   CHECK_THAT(test::runError(spherePipeline(work / "b.png", ", view: [10, 120]")), Catch::Contains("elevation"));
+  CHECK_THAT(test::runError(spherePipeline(work / "c.png", ", color: \"normal[3]\"")), Catch::Contains("3 components"));
   CHECK(work.entries().empty());  // nothing half-written
 }

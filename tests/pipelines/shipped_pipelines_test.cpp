@@ -56,9 +56,11 @@ void checkShipped(const std::string& stem) {
 TEST_CASE("every shipped pipeline has a snapshot test below", "[pipelines]") {
   std::vector<std::string> stems;
   for (const auto& file : shippedPipelines()) stems.push_back(file.stem().string());
-  CHECK(stems == std::vector<std::string>{"bunny-normals", "demo"});
+  CHECK(stems == std::vector<std::string>{"bunny-normals", "demo", "normals"});
 }
 
 TEST_CASE("pipeline demo matches its snapshots", "[pipelines]") { checkShipped("demo"); }
 
 TEST_CASE("pipeline bunny-normals matches its snapshots", "[pipelines]") { checkShipped("bunny-normals"); }
+
+TEST_CASE("pipeline normals matches its snapshots", "[pipelines]") { checkShipped("normals"); }

@@ -1,0 +1,125 @@
+#include "pcflow/geometry/orientation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace pcflow {
+
+namespace {
+
+bool usable(const Vec3& n) { return n.allFinite() && n.squaredNorm() > 0; }
+
+// The neighbor lists in both directions, between usable points only.
+NeighborLists symmetricGraph(std::span<const Vec3> normals, const NeighborLists& neighbors) {
+  const std::size_t n = normals.size();
+  std::vector<std::size_t> degree(n, 0);
+  auto eachEdge = [&](auto&& visit) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (Index j : neighbors.of(i))
+        if (j != i && usable(normals[i]) && usable(normals[j])) visit(i, static_cast<std::size_t>(j));
+  };
+  eachEdge([&](std::size_t i, std::size_t j) { ++degree[i], ++degree[j]; });
+  NeighborLists graph;
+  graph.offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) graph.offsets[i + 1] = graph.offsets[i] + degree[i];
+  graph.indices.resize(graph.offsets.back());
+  std::vector<std::size_t> fill(graph.offsets.begin(), graph.offsets.end() - 1);
+  eachEdge([&](std::size_t i, std::size_t j) {
+    graph.indices[fill[i]++] = static_cast<Index>(j);
+    graph.indices[fill[j]++] = static_cast<Index>(i);
+  });
+  return graph;
+}
+
+}  // namespace
+
+Orientation orientByMst(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,
+                        std::optional<std::size_t> seed) {
+  const std::size_t n = points.size();
+  if (normals.size() != n || neighbors.size() != n)
+    throw std::invalid_argument("orientByMst: " + std::to_string(n) + " points, " + std::to_string(normals.size()) +
+                                " normals and " + std::to_string(neighbors.size()) + " neighbor lists");
+  for (Index j : neighbors.indices)
+    if (j >= n) throw std::invalid_argument("orientByMst: neighbor index " + std::to_string(j) + " out of range");
+  if (seed && (*seed >= n || !usable(normals[*seed])))
+    throw std::invalid_argument("orientByMst: seed " + std::to_string(*seed) + " is not a point with a normal");
+
+  Orientation result;
+  result.normals.assign(normals.begin(), normals.end());
+  const NeighborLists graph = symmetricGraph(normals, neighbors);
+  std::vector<char> done(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!usable(normals[i])) {
+      done[i] = 1;
+      ++result.unoriented;
+    }
+
+  // (cost, point, parent): the cheapest edge into the tree first; ties by point index
+  using Edge = std::tuple<double, Index, Index>;
+  std::priority_queue<Edge, std::vector<Edge>, std::greater<>> frontier;
+  auto grow = [&](std::size_t root) {
+    ++result.components;
+    done[root] = 1;
+    auto push = [&](std::size_t from) {
+      for (Index to : graph.of(from))
+        if (!done[to])
+          frontier.emplace(1 - std::abs(result.normals[from].dot(result.normals[to])), to, static_cast<Index>(from));
+    };
+    push(root);
+    while (!frontier.empty()) {
+      const auto [cost, point, parent] = frontier.top();
+      frontier.pop();
+      if (done[point]) continue;
+      done[point] = 1;
+      if (result.normals[point].dot(result.normals[parent]) < 0) {
+        result.normals[point] = -result.normals[point];
+        ++result.flipped;
+      }
+      push(point);
+    }
+  };
+  auto turnUp = [&](std::size_t root) {
+    if (result.normals[root].z() < 0) {
+      result.normals[root] = -result.normals[root];
+      ++result.flipped;
+    }
+  };
+  if (seed) grow(*seed);
+  // every other component from its highest point (ties: the lowest index)
+  std::vector<Index> byHeight(n);
+  for (std::size_t i = 0; i < n; ++i) byHeight[i] = static_cast<Index>(i);
+  std::stable_sort(byHeight.begin(), byHeight.end(), [&](Index a, Index b) { return points[a].z() > points[b].z(); });
+  for (Index top : byHeight)
+    if (!done[top]) {
+      turnUp(top);
+      grow(top);
+    }
+  return result;
+}
+
+Orientation orientTowardViewpoint(Positions points, std::span<const Vec3> normals, const Vec3& viewpoint) {
+  if (normals.size() != points.size())
+    throw std::invalid_argument("orientTowardViewpoint: " + std::to_string(points.size()) + " points and " +
+                                std::to_string(normals.size()) + " normals");
+  Orientation result;
+  result.normals.assign(normals.begin(), normals.end());
+  result.components = 1;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Vec3& normal = result.normals[i];
+    if (!usable(normal)) {
+      ++result.unoriented;
+      continue;
+    }
+    if (normal.dot(viewpoint - points[i]) < 0) {
+      normal = -normal;
+      ++result.flipped;
+    }
+  }
+  return result;
+}
+
+}  // namespace pcflow

@@ -1,0 +1,58 @@
+// OrientNormals: PCA normals of a sphere made outward by mst, toward a
+// viewpoint, and the errors a pipeline can make.
+#include <catch2/catch.hpp>
+
+#include "pcflow/graph/point_cloud.hpp"
+#include "support/run_pipeline.hpp"
+
+using namespace pcflow;
+
+namespace {
+
+// The fraction of `estimate` normals that point the way of `truth`'s.
+double agreement(const PointCloud& estimate, const PointCloud& truth) {
+  const auto a = estimate.vectors("normal"), b = truth.vectors("normal");
+  std::size_t agree = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) agree += a[i].dot(b[i]) > 0 ? 1 : 0;
+  return static_cast<double>(agree) / static_cast<double>(a.size());
+}
+
+const std::string kPipeline =
+    "pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: torus, n: 10000, seed: 1 } }\n"
+    "  knn: { type: KNN, in: { points: s } }\n"
+    "  pca: { type: PCAFrame, in: { points: s, neighbors: knn } }\n"
+    "  orient: { type: OrientNormals, in: { points: pca.points, neighbors: knn }, params: PARAMS }\n";
+
+std::string withParams(const std::string& params) {
+  std::string text = kPipeline;
+  return text.replace(text.find("PARAMS"), 6, params);
+}
+
+}  // namespace
+
+TEST_CASE("OrientNormals mst turns the PCA normals of a torus outward", "[nodes][orientation]") {
+  const auto result = test::runPipeline(withParams("{ method: mst }"));
+  const auto& truth = result.output("s").as<PointCloud>();
+  const auto& pca = result.output("pca", "points").as<PointCloud>();
+  const auto& oriented = result.output("orient").as<PointCloud>();
+  CHECK(agreement(pca, truth) < 0.9);  // PCA normals have no sign to speak of
+  CHECK(agreement(oriented, truth) == 1.0);
+  CHECK(oriented.has("surface_variation"));  // the other columns pass through
+}
+
+TEST_CASE("OrientNormals viewpoint turns every normal toward it", "[nodes][orientation]") {
+  // seen from the torus's axis far above, the upper half faces up
+  const auto result = test::runPipeline(withParams("{ method: viewpoint, viewpoint: [0, 0, 100] }"));
+  const auto& oriented = result.output("orient").as<PointCloud>();
+  const auto positions = oriented.positions();
+  const auto normals = oriented.vectors("normal");
+  for (std::size_t i = 0; i < positions.size(); ++i) CHECK(normals[i].dot(Vec3(0, 0, 100) - positions[i]) >= 0);
+}
+
+TEST_CASE("OrientNormals mst without neighbors, or seeded off the cloud, is a clear error", "[nodes][orientation][bad_input]") {
+  const std::string noNeighbors =
+      "pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: sphere, n: 500 } }\n"
+      "  orient: { type: OrientNormals, in: { points: s } }\n";
+  CHECK_THAT(test::runError(noNeighbors), Catch::Contains("needs the `neighbors` input"));
+  CHECK_THAT(test::runError(withParams("{ seed: 20000 }")), Catch::Contains("seed 20000"));
+}
