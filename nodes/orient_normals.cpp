@@ -1,25 +1,37 @@
 // OrientNormals: consistent signs for a cloud's normals, along a minimum
-// spanning tree of the neighbor graph (Hoppe et al. 1992) or toward a
-// viewpoint.
+// spanning tree of the neighbor graph (Hoppe et al. 1992), toward a
+// viewpoint, or on a copy smoothed by mean curvature motion (Digne et al.).
 #include "pcflow/geometry/orientation.hpp"
+#include "pcflow/geometry/scale_space_orientation.hpp"
+#include "pcflow/geometry/spacing.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/lengths.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
 namespace pcflow::nodes {
 
 static NodeSpec orientNormalsSpec() {
-  return NodeSpec("OrientNormals", "Give a cloud's normals consistent signs: minimum spanning tree, or toward a viewpoint")
+  return NodeSpec("OrientNormals", "Give a cloud's normals consistent signs: minimum spanning tree, viewpoint, or scale space")
       .category("frames")
       .version(1)
       .input("points", typeOf<PointCloud>(), {.needs = {"normal"}})
       .input("neighbors", typeOf<Neighbors>(), {.optional = true, .doc = "mst: the graph the tree grows on (e.g. KNN k = 16)"})
       .output("points", typeOf<PointCloud>(), {.doc = "the cloud with its `normal` signs made consistent"})
-      .param(Param::choice("method", {"mst", "viewpoint"}).def("mst").doc(
+      .param(Param::choice("method", {"mst", "viewpoint", "scale_space"}).def("mst").doc(
           "mst: Hoppe et al. 1992, a minimum spanning tree with edge cost 1 - |n_i . n_j|; viewpoint: each normal "
-          "turned toward `viewpoint`"))
+          "turned toward `viewpoint`; scale_space: Digne et al. Algorithms 1-2, propagation on a copy smoothed by "
+          "mean curvature motion, carried back to the raw normals"))
       .param(Param::integer("seed").def(-1).min(-1).doc(
           "mst: the point whose sign is kept; -1: the highest point of each connected part, its normal turned to +z"))
+      .param(Param::length("radius").above(0).allowAuto("the radius holding about 60 points: spacing * sqrt(60 / pi)")
+                 .def("auto")
+                 .doc("scale_space: the smoothing and propagation radius"))
+      .param(Param::integer("iterations").def(4).min(0).max(1000).doc("scale_space: projection steps (MCM)"))
+      .param(Param::real("t").def(0.7).above(0).max(0.999).doc(
+          "scale_space: a sign passes on when (mean neighbor normal . n)^2 > t"))
+      .param(Param::real("alpha").def(1.5).above(1).max(10).doc(
+          "scale_space: radius growth for the points left after propagation"))
       .param(Param::reals("viewpoint").size(3).def(std::vector<double>{0, 0, 0}).doc("viewpoint: the scanner's position"))
       .doc("Normals that are zero or not finite (PCAFrame's undefined frames) are left as they are and counted in a "
            "warning; they are never given a random sign. Each connected part of the neighbor graph is seeded on its "
@@ -36,6 +48,16 @@ static void runOrientNormals(NodeContext& context) {
     const std::int64_t seed = context.integer("seed");
     oriented = orientByMst(cloud.positions(), normals, context.in<Neighbors>("neighbors"),
                            seed < 0 ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(seed)));
+    context.note("components", std::to_string(oriented.components));
+  } else if (context.text("method") == "scale_space") {
+    const double radius = resolveLength(context, "radius", cloud, [&] {
+      return radiusForNeighbors(estimateSpacing(cloud.positions()), 60);
+    });
+    oriented = orientByScaleSpace(cloud.positions(), normals,
+                                  {.radius = radius,
+                                   .iterations = context.count("iterations"),
+                                   .threshold = context.real("t"),
+                                   .alpha = context.real("alpha")});
     context.note("components", std::to_string(oriented.components));
   } else {
     const std::vector<double>& v = context.reals("viewpoint");

@@ -40,6 +40,18 @@ TEST_CASE("OrientNormals mst turns the PCA normals of a torus outward", "[nodes]
   CHECK(oriented.has("surface_variation"));  // the other columns pass through
 }
 
+TEST_CASE("OrientNormals scale_space orients the PCA normals of a noisy torus", "[nodes][orientation]") {
+  const auto result = test::runPipeline(
+      "pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: torus, n: 20000, seed: 1 } }\n"
+      "  noisy: { type: AddNoise, in: { points: s }, params: { position_sigma: 0.005, seed: 2 } }\n"
+      "  knn: { type: KNN, in: { points: noisy } }\n"
+      "  pca: { type: PCAFrame, in: { points: noisy, neighbors: knn } }\n"
+      "  orient: { type: OrientNormals, in: { points: pca.points }, params: { method: scale_space } }\n");
+  const double agree = agreement(result.output("orient").as<PointCloud>(), result.output("s").as<PointCloud>());
+  CHECK(std::max(agree, 1 - agree) >= 0.999);  // up to one global flip
+  CHECK(!result.record("orient").notes.empty());
+}
+
 TEST_CASE("OrientNormals viewpoint turns every normal toward it", "[nodes][orientation]") {
   // seen from the torus's axis far above, the upper half faces up
   const auto result = test::runPipeline(withParams("{ method: viewpoint, viewpoint: [0, 0, 100] }"));

@@ -56,7 +56,7 @@ void checkShipped(const std::string& stem) {
 TEST_CASE("every shipped pipeline has a snapshot test below", "[pipelines]") {
   std::vector<std::string> stems;
   for (const auto& file : shippedPipelines()) stems.push_back(file.stem().string());
-  CHECK(stems == std::vector<std::string>{"bunny-normals", "demo", "normals"});
+  CHECK(stems == std::vector<std::string>{"bunny-normals", "demo", "normals", "orient-scale-space"});
 }
 
 TEST_CASE("pipeline demo matches its snapshots", "[pipelines]") { checkShipped("demo"); }
@@ -64,3 +64,5 @@ TEST_CASE("pipeline demo matches its snapshots", "[pipelines]") { checkShipped("
 TEST_CASE("pipeline bunny-normals matches its snapshots", "[pipelines]") { checkShipped("bunny-normals"); }
 
 TEST_CASE("pipeline normals matches its snapshots", "[pipelines]") { checkShipped("normals"); }
+
+TEST_CASE("pipeline orient-scale-space matches its snapshots", "[pipelines]") { checkShipped("orient-scale-space"); }

@@ -1,0 +1,30 @@
+#include "pcflow/geometry/projection_filter.hpp"
+
+#include "pcflow/geometry/fits/plane_fit.hpp"
+#include "pcflow/geometry/kd_tree.hpp"
+#include "pcflow/geometry/parallel.hpp"
+
+namespace pcflow {
+
+std::vector<Vec3> projectionFilter(Positions points, double radius, std::size_t iterations,
+                                   std::size_t maxNeighbors, const ProgressFn& progress) {
+  std::vector<Vec3> current(points.begin(), points.end());
+  for (std::size_t step = 0; step < iterations; ++step) {
+    const NeighborLists balls = radiusAll(current, radius, maxNeighbors);
+    std::vector<Vec3> next(current.size());
+    parallelFor(current.size(), [&](std::size_t i) {
+      PlaneFit fit;
+      fit.init(current[i]);
+      for (Index j : balls.of(i)) fit.add(current[j], 1.0);
+      next[i] = current[i];
+      if (fit.finalize() == FitStatus::undefined) return;
+      // Digne Thm 2: the projection onto the regression plane
+      next[i] -= (current[i] - fit.centroid()).dot(fit.normal()) * fit.normal();
+    });
+    current = std::move(next);
+    if (progress) progress(1);
+  }
+  return current;
+}
+
+}  // namespace pcflow
