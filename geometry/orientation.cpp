@@ -11,8 +11,6 @@ namespace pcflow {
 
 namespace {
 
-bool usable(const Vec3& n) { return n.allFinite() && n.squaredNorm() > 0; }
-
 // The neighbor lists in both directions, between usable points only.
 NeighborLists symmetricGraph(std::span<const Vec3> normals, const NeighborLists& neighbors) {
   const std::size_t n = normals.size();
@@ -20,7 +18,7 @@ NeighborLists symmetricGraph(std::span<const Vec3> normals, const NeighborLists&
   auto eachEdge = [&](auto&& visit) {
     for (std::size_t i = 0; i < n; ++i)
       for (Index j : neighbors.of(i))
-        if (j != i && usable(normals[i]) && usable(normals[j])) visit(i, static_cast<std::size_t>(j));
+        if (j != i && isUsableNormal(normals[i]) && isUsableNormal(normals[j])) visit(i, static_cast<std::size_t>(j));
   };
   eachEdge([&](std::size_t i, std::size_t j) { ++degree[i], ++degree[j]; });
   NeighborLists graph;
@@ -45,7 +43,7 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
                                 " normals and " + std::to_string(neighbors.size()) + " neighbor lists");
   for (Index j : neighbors.indices)
     if (j >= n) throw std::invalid_argument("orientByMst: neighbor index " + std::to_string(j) + " out of range");
-  if (seed && (*seed >= n || !usable(normals[*seed])))
+  if (seed && (*seed >= n || !isUsableNormal(normals[*seed])))
     throw std::invalid_argument("orientByMst: seed " + std::to_string(*seed) + " is not a point with a normal");
 
   Orientation result;
@@ -53,7 +51,7 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
   const NeighborLists graph = symmetricGraph(normals, neighbors);
   std::vector<char> done(n, 0);
   for (std::size_t i = 0; i < n; ++i)
-    if (!usable(normals[i])) {
+    if (!isUsableNormal(normals[i])) {
       done[i] = 1;
       ++result.unoriented;
     }
@@ -110,7 +108,7 @@ Orientation orientTowardViewpoint(Positions points, std::span<const Vec3> normal
   result.components = 1;
   for (std::size_t i = 0; i < points.size(); ++i) {
     Vec3& normal = result.normals[i];
-    if (!usable(normal)) {
+    if (!isUsableNormal(normal)) {
       ++result.unoriented;
       continue;
     }

@@ -26,6 +26,9 @@
 
 namespace pcflow {
 
+// A normal that has a direction to orient: finite and not zero.
+inline bool isUsableNormal(const Vec3& n) { return n.allFinite() && n.squaredNorm() > 0; }
+
 struct Orientation {
   std::vector<Vec3> normals;   // the input normals, some of them negated
   std::size_t flipped = 0;     // normals negated

@@ -14,12 +14,6 @@
 
 namespace pcflow {
 
-namespace {
-
-bool usable(const Vec3& n) { return n.allFinite() && n.squaredNorm() > 0; }
-
-}  // namespace
-
 Orientation orientByScaleSpace(Positions points, std::span<const Vec3> normals, const ScaleSpaceOptions& options) {
   const std::size_t n = points.size();
   if (normals.size() != n)
@@ -48,7 +42,7 @@ Orientation orientByScaleSpace(Positions points, std::span<const Vec3> normals, 
   std::vector<char> oriented(n, 0);
   // Algorithm 1: p's sign from its oriented neighbors, when they agree enough
   auto orientFromNeighbors = [&](std::size_t p, std::span<const Index> neighbors) {
-    if (oriented[p] || !usable(smooth[p])) return false;
+    if (oriented[p] || !isUsableNormal(smooth[p])) return false;
     Vec3 sum = Vec3::Zero();
     for (Index j : neighbors)
       if (oriented[j]) sum += smooth[j];
@@ -66,7 +60,7 @@ Orientation orientByScaleSpace(Positions points, std::span<const Vec3> normals, 
   // 3: seeds in the flattest places first (ties: the lowest index)
   std::vector<Index> flattest;
   for (std::size_t i = 0; i < n; ++i)
-    if (usable(smooth[i])) flattest.push_back(static_cast<Index>(i));
+    if (isUsableNormal(smooth[i])) flattest.push_back(static_cast<Index>(i));
   std::stable_sort(flattest.begin(), flattest.end(), [&](Index a, Index b) { return variation[a] < variation[b]; });
   // one seed per region: a point none of whose neighbors is oriented yet
   for (Index seed : flattest) {
@@ -89,7 +83,7 @@ Orientation orientByScaleSpace(Positions points, std::span<const Vec3> normals, 
   // neighbors disagreed too much), while rounds make progress
   std::vector<Index> left;
   for (std::size_t p = 0; p < n; ++p)
-    if (!oriented[p] && usable(smooth[p])) left.push_back(static_cast<Index>(p));
+    if (!oriented[p] && isUsableNormal(smooth[p])) left.push_back(static_cast<Index>(p));
   double radius = options.radius;
   for (std::size_t round = 0; round < options.maxGrowth && !left.empty(); ++round) {
     radius *= options.alpha;
@@ -106,7 +100,7 @@ Orientation orientByScaleSpace(Positions points, std::span<const Vec3> normals, 
   result.normals.assign(normals.begin(), normals.end());
   for (std::size_t i = 0; i < n; ++i) {
     Vec3& normal = result.normals[i];
-    if (!oriented[i] || !usable(normal)) {
+    if (!oriented[i] || !isUsableNormal(normal)) {
       ++result.unoriented;
       continue;
     }
