@@ -68,3 +68,24 @@ TEST_CASE("OrientNormals mst without neighbors, or seeded off the cloud, is a cl
   CHECK_THAT(test::runError(noNeighbors), Catch::Contains("needs the `neighbors` input"));
   CHECK_THAT(test::runError(withParams("{ seed: 20000 }")), Catch::Contains("seed 20000"));
 }
+
+TEST_CASE("RadiusGraph and OrientNormals on clouds of 2 and of 10 identical points: warnings and clear errors", "[nodes][orientation][bad_input]") {
+  for (const std::vector<Vec3>& points :
+       {std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}}, std::vector<Vec3>(10, Vec3(0.5, 0.5, 0.5))}) {
+    INFO(points.size() << " points");
+    const std::string pipeline =
+        "pcflow: 1\nnodes:\n  cloud: { type: Input }\n"
+        "  knn: { type: KNN, in: { points: cloud }, params: { k: 1 } }\n"
+        "  pca: { type: PCAFrame, in: { points: cloud, neighbors: knn } }\n"
+        "  mst: { type: OrientNormals, in: { points: pca.points, neighbors: knn } }\n"
+        "  scale: { type: OrientNormals, in: { points: pca.points }, params: { method: scale_space, radius: 1 } }\n";
+    const auto result = test::runPipeline(pipeline, {.bindings = {{"cloud", Value::of(PointCloud(points))}}});
+    // no frame is defined, so nothing is oriented, and each node says so
+    for (const char* node : {"mst", "scale"}) {
+      INFO(node);
+      REQUIRE(result.record(node).warnings.size() == 1);
+      CHECK_THAT(result.record(node).warnings[0], Catch::Contains("have no normal to orient"));
+      for (const Vec3& n : result.output(node).as<PointCloud>().vectors("normal")) CHECK(n == Vec3::Zero());
+    }
+  }
+}

@@ -6,6 +6,7 @@
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "support/run_pipeline.hpp"
+#include "support/test_nodes.hpp"
 
 using namespace pcflow;
 
@@ -64,4 +65,14 @@ TEST_CASE("RadiusGraph grown stays in its sheet of a thin slab", "[nodes][neighb
   };
   CHECK(crossings("grown") == 0);
   CHECK(crossings("ball") > 0);
+}
+
+TEST_CASE("RadiusGraph radius auto on identical points is a clear error", "[nodes][neighborhoods][bad_input]") {
+  const std::string pipeline =
+      "pcflow: 1\nnodes:\n  cloud: { type: Input }\n  r: { type: RadiusGraph, in: { points: cloud } }\n";
+  Runtime runtime(test::testRegistry());
+  const auto result = runtime.run(loadPipelineText(pipeline, test::testRegistry()),
+                                  {.useCache = false, .bindings = {{"cloud", Value::of(PointCloud(std::vector<Vec3>(10, Vec3::Zero())))}}});
+  CHECK_FALSE(result.ok());
+  CHECK_THAT(result.error(), Catch::Contains("same position") && Catch::Contains("spacing is undefined"));
 }
