@@ -227,13 +227,6 @@ std::vector<std::size_t> layerShares(const std::vector<ViewerLayer>& layers, std
   return shares;
 }
 
-// Nearest-rank quantile of finite values (reordered in place).
-double quantile(std::vector<double>& values, double q) {
-  const auto rank = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
-  return values[rank];
-}
-
 Json scalarStats(const DisplayColumn& column) {
   std::vector<double> finite;
   for (const auto& [layer, values] : column.values)
@@ -245,8 +238,10 @@ Json scalarStats(const DisplayColumn& column) {
   const double min = *low, max = *high;
   stats["min"] = min;
   stats["max"] = max;
-  stats["p01"] = quantile(finite, 0.01);
-  stats["p99"] = quantile(finite, 0.99);
+  // the range Render's `range: auto` takes, so page and picture agree
+  const ValueRange range = robustRange(finite, 1, 99);
+  stats["p01"] = range.lo;
+  stats["p99"] = range.hi;
   stats["offset"] = min / 2 + max / 2;  // halves first: no overflow near the double range
   return stats;
 }

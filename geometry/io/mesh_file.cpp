@@ -5,8 +5,6 @@
 
 namespace pcflow {
 
-bool fileHasFaces(const std::filesystem::path& file) { return readPoints(file).faceCount() > 0; }
-
 TriangleMesh readMesh(const std::filesystem::path& file) {
   PointTable table = readPoints(file);
   if (table.faceCount() == 0) throw FormatError(file.string(), "the file holds no faces");

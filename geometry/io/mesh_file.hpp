@@ -18,9 +18,6 @@ struct TriangleMesh {
   std::vector<std::string> warnings;            // faces dropped as non-manifold, ...
 };
 
-// Whether the file has faces (a PLY `face` element, OFF faces, OBJ `f` lines).
-bool fileHasFaces(const std::filesystem::path& file);
-
 // Polygons fanned into triangles; triangles with a repeated corner are
 // dropped with a warning. FormatError when the file cannot be read or has no
 // faces.

@@ -273,9 +273,9 @@ TEST_CASE("viewerHtml: the colour-by list: scalars with robust ranges, normals, 
   CHECK(columns[0]["kind"] == "scalar");
   CHECK(columns[0]["min"] == 1e9);
   CHECK(columns[0]["max"] == 1e9 + 999);
-  // Nearest rank over 1000 values: rank round(0.01 * 999) = 10, round(0.99 * 999) = 989.
-  CHECK(columns[0]["p01"] == 1e9 + 10);
-  CHECK(columns[0]["p99"] == 1e9 + 989);
+  // robustRange over 1000 values, interpolated: rank 0.01 * 999 = 9.99, 0.99 * 999 = 989.01.
+  CHECK(columns[0]["p01"].get<double>() == Approx(1e9 + 9.99).epsilon(1e-15));
+  CHECK(columns[0]["p99"].get<double>() == Approx(1e9 + 989.01).epsilon(1e-15));
   const std::vector<float> stored = decodeFloats(data["layers"][0]["columns"][0]["data"]);
   CHECK(columns[0]["offset"].get<double>() + stored[123] == 1e9 + 123);
   CHECK(columns[1]["kind"] == "direction");

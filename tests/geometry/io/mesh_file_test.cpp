@@ -32,7 +32,7 @@ TEST_CASE("readPoints keeps the faces of PLY, OFF and OBJ files", "[io]") {
     // readMesh fans the quad into two triangles
     const TriangleMesh mesh = readMesh(dir / name);
     CHECK(mesh.triangles == std::vector<std::array<Index, 3>>{{0, 1, 2}, {0, 2, 3}, {3, 2, 4}});
-    CHECK(fileHasFaces(dir / name));
+    CHECK(readPoints(dir / name).faceCount() > 0);
   }
 }
 
@@ -46,7 +46,7 @@ TEST_CASE("faces referring to missing vertices are dropped with a warning, and c
   REQUIRE(table.warnings.size() == 1);
   CHECK_THAT(table.warnings[0], Catch::Contains("dropped 1 face"));
   writeFile(dir / "cloud.xyz", "0 0 0\n1 0 0\n");
-  CHECK_FALSE(fileHasFaces(dir / "cloud.xyz"));
+  CHECK(readPoints(dir / "cloud.xyz").faceCount() == 0);
   CHECK_THROWS_WITH(readMesh(dir / "cloud.xyz"), Catch::Contains("holds no faces"));
 }
 
@@ -68,5 +68,5 @@ TEST_CASE("the shared meshes read with their README vertex and face counts", "[i
   const TriangleMesh fandisk = readMesh(data / "fandisk.off");
   CHECK(fandisk.vertices.size() == 6475);
   CHECK(fandisk.triangles.size() == 12946);
-  CHECK_FALSE(fileHasFaces(data / "bun000.ply"));  // range_grid is not a face element
+  CHECK(readPoints(data / "bun000.ply").faceCount() == 0);  // range_grid is not a face element
 }
