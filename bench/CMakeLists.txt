@@ -1,1 +1,2 @@
+add_subdirectory(neighborhoods)
 add_subdirectory(render)

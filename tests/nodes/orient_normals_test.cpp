@@ -2,8 +2,11 @@
 // viewpoint, and the errors a pipeline can make.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "pcflow/graph/point_cloud.hpp"
 #include "support/run_pipeline.hpp"
+#include "support/test_nodes.hpp"
 
 using namespace pcflow;
 
@@ -88,4 +91,33 @@ TEST_CASE("RadiusGraph and OrientNormals on clouds of 2 and of 10 identical poin
       for (const Vec3& n : result.output(node).as<PointCloud>().vectors("normal")) CHECK(n == Vec3::Zero());
     }
   }
+}
+
+TEST_CASE("KNN, RadiusGraph and PCAFrame on 1 point, radius 0 and fully duplicated points", "[nodes][neighborhoods][bad_input]") {
+  const std::string one =
+      "pcflow: 1\nnodes:\n  cloud: { type: Input }\n  knn: { type: KNN, in: { points: cloud }, params: { k: 1 } }\n";
+  Runtime runtime(test::testRegistry());
+  const auto single = runtime.run(loadPipelineText(one, test::testRegistry()),
+                                  {.useCache = false, .bindings = {{"cloud", Value::of(PointCloud(std::vector<Vec3>{{1, 2, 3}}))}}});
+  CHECK_FALSE(single.ok());
+  CHECK_THAT(single.error(), Catch::Contains("the cloud has 1"));
+
+  // a load error, with its place in the text
+  CHECK_THROWS_WITH(test::runError("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: sphere, n: 100 } }\n"
+                                   "  r: { type: RadiusGraph, in: { points: s }, params: { radius: 0 } }\n"),
+                    Catch::Contains(":4:64") && Catch::Contains("'radius' must be > 0"));
+
+  // every position 16 times: a point's 16 nearest neighbors are its own
+  // copies, so no frame is defined and the orientation says so
+  std::vector<Vec3> copies;
+  for (int i = 0; i < 50; ++i)
+    for (int c = 0; c < 16; ++c) copies.emplace_back(std::cos(0.1 * i), std::sin(0.1 * i), 0.01 * i * i);
+  const std::string pipeline =
+      "pcflow: 1\nnodes:\n  cloud: { type: Input }\n  knn: { type: KNN, in: { points: cloud }, params: { k: 15 } }\n"
+      "  pca: { type: PCAFrame, in: { points: cloud, neighbors: knn } }\n"
+      "  mst: { type: OrientNormals, in: { points: pca.points, neighbors: knn } }\n";
+  const auto result = test::runPipeline(pipeline, {.bindings = {{"cloud", Value::of(PointCloud(copies))}}});
+  for (double status : result.output("pca", "points").as<PointCloud>().scalars("frame_status")) CHECK(status == 2);
+  for (const Vec3& n : result.output("mst").as<PointCloud>().vectors("normal")) CHECK(n == Vec3::Zero());
+  CHECK_THAT(result.record("mst").warnings.at(0), Catch::Contains("have no normal to orient"));
 }
