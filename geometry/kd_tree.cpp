@@ -325,6 +325,10 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
       [&](std::size_t b) {
         Block& block = blocks[b];
         std::vector<std::pair<double, Index>> found;
+        // the maxNeighbors nearest land here first, so that a block's
+        // buffers grow by what was found, not by maxNeighbors per point
+        std::vector<Index> nearestIndices(maxNeighbors == 0 ? 0 : std::min(maxNeighbors, n));
+        std::vector<double> nearestSqDistances(nearestIndices.size());
         const std::size_t end = std::min(n, (b + 1) * blockSize);
         for (std::size_t slot = b * blockSize; slot < end; ++slot) {
           const Index i = order[slot];
@@ -332,13 +336,11 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
           const std::size_t start = block.indices.size();
           std::size_t count = 0;
           if (maxNeighbors != 0) {
-            const std::size_t capacity = std::min(maxNeighbors, n);
-            block.indices.resize(start + capacity);
-            block.sqDistances.resize(start + capacity);
-            count = impl.nearest(impl.leafPoints[slot], capacity, block.indices.data() + start,
-                                 block.sqDistances.data() + start, sqRadius, excluded, false);
-            block.indices.resize(start + count);
-            block.sqDistances.resize(start + count);
+            count = impl.nearest(impl.leafPoints[slot], nearestIndices.size(), nearestIndices.data(),
+                                 nearestSqDistances.data(), sqRadius, excluded, false);
+            block.indices.insert(block.indices.end(), nearestIndices.begin(), nearestIndices.begin() + static_cast<std::ptrdiff_t>(count));
+            block.sqDistances.insert(block.sqDistances.end(), nearestSqDistances.begin(),
+                                     nearestSqDistances.begin() + static_cast<std::ptrdiff_t>(count));
           } else {
             impl.ball(impl.leafPoints[slot], sqRadius, excluded, found);
             count = found.size();
