@@ -23,10 +23,8 @@ SurfaceDifferential implicitSurfaceDifferential(const Vec3& gradient, const Mat3
         "implicitSurfaceDifferential: the gradient is zero or not finite, so the point is not a "
         "regular point of the surface");
 
-  SurfaceDifferential result;
-  result.normal = gradient / gradientNorm;
-  const auto [t1, t2] = tangentBasis(result.normal);
-
+  const Vec3 normal = gradient / gradientNorm;
+  const auto [t1, t2] = tangentBasis(normal);
   // Goldman 2005, §4: the shape operator is S = P Hs P / |g| with
   // P = I - n n^T. Since P t = t for tangents, its matrix in the tangent
   // basis (t1, t2) is W_ij = t_i^T Hs t_j / |g|: the eigenvector along n
@@ -34,10 +32,14 @@ SurfaceDifferential implicitSurfaceDifferential(const Vec3& gradient, const Mat3
   // direction whatever the curvatures are.
   const Mat3 symmetric = 0.5 * (hessian + hessian.transpose());
   const Vec3 h1 = symmetric * t1, h2 = symmetric * t2;
-  const double a = t1.dot(h1) / gradientNorm;
-  const double b = t1.dot(h2) / gradientNorm;
-  const double c = t2.dot(h2) / gradientNorm;
+  return fromTangentShapeOperator(normal, t1, t2, t1.dot(h1) / gradientNorm, t1.dot(h2) / gradientNorm,
+                                  t2.dot(h2) / gradientNorm);
+}
 
+SurfaceDifferential fromTangentShapeOperator(const Vec3& normal, const Vec3& t1, const Vec3& t2, double a, double b,
+                                             double c) {
+  SurfaceDifferential result;
+  result.normal = normal;
   // Eigenvalues of [[a, b], [b, c]]: (a + c)/2 ± sqrt(((a - c)/2)^2 + b^2).
   const double mean = 0.5 * (a + c);
   const double halfGap = std::hypot(0.5 * (a - c), b);

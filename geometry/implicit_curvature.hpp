@@ -45,6 +45,14 @@ struct SurfaceDifferential {
 // (a singular point has no tangent plane).
 SurfaceDifferential implicitSurfaceDifferential(const Vec3& gradient, const Mat3& hessian);
 
+// The principal curvatures and directions of a shape operator given by its
+// symmetric matrix [[a, b], [b, c]] in an orthonormal tangent basis (t1, t2)
+// of the unit normal n, with t1 × t2 = n, in the conventions above. Where
+// kmax - kmin is rounding noise the directions are (t1, t2). The one 2x2
+// readout of pcflow: the implicit ground truth and every fit end here.
+SurfaceDifferential fromTangentShapeOperator(const Vec3& normal, const Vec3& t1, const Vec3& t2, double a, double b,
+                                             double c);
+
 // A deterministic orthonormal tangent pair (t1, t2) for a unit normal n with
 // (t1, t2, n) right-handed (t1 × t2 = n). Duff et al. 2017, "Building an
 // orthonormal basis, revisited", Listing 3: accurate for every n (no

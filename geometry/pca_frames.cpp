@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pcflow/geometry/fits/plane_fit.hpp"
+#include "pcflow/geometry/neighborhood_weights.hpp"
 #include "pcflow/geometry/parallel.hpp"
 
 namespace pcflow {
@@ -53,24 +54,11 @@ PcaFrames pcaFrames(Positions points, const NeighborLists& neighbors,
       [&](std::size_t i) {
         const std::span<const Index> nbrs = neighbors.of(i);
         const Vec3& query = points[i];
-        thread_local std::vector<double> distances;
-        distances.resize(nbrs.size());
-        double farthest = 0;
-        for (std::size_t j = 0; j < nbrs.size(); ++j) {
-          distances[j] = (points[nbrs[j]] - query).norm();
-          farthest = std::max(farthest, distances[j]);
-        }
-        // eq. 57 with r = options.radius, or r = the farthest neighbor. t = d / r
-        // is a division, not a product with 1 / r, so that the farthest
-        // neighbor gets t = 1 exactly (and weight 0, not 1e-32). When every
-        // neighbor sits on the query (r = 0), t = 0 for all of them.
-        const double radius = options.radius > 0 ? options.radius : farthest;
+        thread_local std::vector<double> weights;
+        neighborhoodWeights(points, nbrs, query, options.kernel, options.radius, weights);
         PlaneFit fit;
         fit.init(query);
-        for (std::size_t j = 0; j < nbrs.size(); ++j) {
-          const double t = radius > 0 ? distances[j] / radius : 0.0;
-          fit.add(points[nbrs[j]], kernelWeight(options.kernel, t));
-        }
+        for (std::size_t j = 0; j < nbrs.size(); ++j) fit.add(points[nbrs[j]], weights[j]);
         frames.status[i] = fit.finalize();
         frames.centroid[i] = fit.centroid();
         frames.normal[i] = fit.normal();

@@ -587,11 +587,14 @@ void Loader::checkColumns(Pipeline& pipeline) {
       return found == producer->outputColumns.end() ? std::nullopt : found->second;
     };
     for (const auto& input : spec.inputs()) {
-      if (input.options.needs.empty() || !node.inputs.count(input.name)) continue;
+      std::vector<std::string> needs = input.options.needs;
+      if (input.options.needsFor)
+        for (auto& name : input.options.needsFor(node.params)) needs.push_back(std::move(name));
+      if (needs.empty() || !node.inputs.count(input.name)) continue;
       for (const auto& wire : node.inputs.at(input.name)) {
         const auto columns = columnsOf(wire);
         if (!columns) continue;  // unknown until run: checked by the node
-        for (const auto& needed : input.options.needs)
+        for (const auto& needed : needs)
           if (std::find(columns->begin(), columns->end(), needed) == columns->end()) {
             std::string present;
             for (const auto& c : *columns) present += (present.empty() ? "" : ", ") + c;

@@ -13,6 +13,9 @@ namespace pcflow {
 
 struct PortOptions {
   std::vector<std::string> needs{};  // PointCloud columns the input must carry
+  // Columns needed under some parameters only (CurvatureEstimator's methods
+  // that read oriented normals), checked at load time like `needs`.
+  std::function<std::vector<std::string>(const ParamValues&)> needsFor{};
   std::vector<std::string> adds{};   // PointCloud columns the output adds
   // The input whose columns flow through to this output. Empty: the input of
   // the same name, when there is one of type PointCloud.

@@ -15,6 +15,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addRadiusGraph(registry);
   nodes::addPcaFrame(registry);
   nodes::addOrientNormals(registry);
+  nodes::addCurvatureEstimator(registry);
   nodes::addCompare(registry);
   nodes::addWritePoints(registry);
   nodes::addWriteTable(registry);

@@ -14,6 +14,7 @@ void addAddNoise(Registry& registry);
 void addKnn(Registry& registry);
 void addRadiusGraph(Registry& registry);
 void addPcaFrame(Registry& registry);
+void addCurvatureEstimator(Registry& registry);
 void addOrientNormals(Registry& registry);
 void addCompare(Registry& registry);
 void addWritePoints(Registry& registry);

@@ -1,0 +1,220 @@
+#include "pcflow/geometry/curvature_estimation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "pcflow/geometry/fits/height_field_fit.hpp"
+#include "pcflow/geometry/fits/mean_fit.hpp"
+#include "pcflow/geometry/fits/plane_fit.hpp"
+#include "pcflow/geometry/fits/shape_operator_fit.hpp"
+#include "pcflow/geometry/fits/sphere_fit.hpp"
+#include "pcflow/geometry/neighborhood_weights.hpp"
+#include "pcflow/geometry/parallel.hpp"
+
+namespace pcflow {
+
+namespace {
+
+constexpr std::array<std::string_view, 7> kMethodNames = {"Mean", "ShapeOperator", "PCA", "Monge2", "Jet", "Sphere", "APSS"};
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+FitStatus worse(FitStatus a, FitStatus b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+
+// One point's estimate: NaN everywhere until a fit fills it.
+struct Estimate {
+  SurfaceDifferential differential{.normal = Vec3::Constant(kNaN),
+                                   .kmin = kNaN,
+                                   .kmax = kNaN,
+                                   .meanCurvature = kNaN,
+                                   .gaussCurvature = kNaN,
+                                   .dmin = Vec3::Constant(kNaN),
+                                   .dmax = Vec3::Constant(kNaN)};
+  FitStatus status = FitStatus::undefined;
+};
+
+// The same surface seen from the other side: n -> -n, k -> -k (kmin and kmax
+// trade places, and so do their directions, which keeps dmax = n x dmin).
+void flip(SurfaceDifferential& d) {
+  d.normal = -d.normal;
+  const double kmin = -d.kmax, kmax = -d.kmin;
+  d.kmin = kmin;
+  d.kmax = kmax;
+  d.meanCurvature = -d.meanCurvature;
+  std::swap(d.dmin, d.dmax);
+}
+
+struct Neighborhood {
+  Positions points;
+  std::span<const Vec3> normals;
+  std::span<const Index> indices;
+  std::span<const double> weights;
+  const Vec3& query;
+  std::size_t queryIndex;
+  double scale;
+};
+
+// Monge2 and Jet: a height field over the PCA frame (survey §6.1), and for
+// Jet a second one over the frame of the first one's normal.
+Estimate heightField(const Neighborhood& nb, int degree, bool refineFrame) {
+  Estimate e;
+  PlaneFit plane;
+  plane.init(nb.query);
+  for (std::size_t j = 0; j < nb.indices.size(); ++j) plane.add(nb.points[nb.indices[j]], nb.weights[j]);
+  if (plane.finalize() == FitStatus::undefined) return e;
+  HeightFieldFit fit;
+  auto fitIn = [&](const TangentFrame& frame) {
+    fit.init(nb.query, frame, {.degree = degree, .scale = nb.scale});
+    for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
+    return fit.finalize();
+  };
+  FitStatus status = fitIn({plane.tangent(), plane.bitangent(), plane.normal()});
+  if (status != FitStatus::undefined && refineFrame) {
+    const Vec3 normal = fit.surfaceNormal();
+    const auto [t1, t2] = tangentBasis(normal);
+    status = fitIn({t1, t2, normal});
+  }
+  if (status == FitStatus::undefined) return e;
+  e.differential = fit.differential();
+  if (degree < 2) {  // a plane: a normal, no curvature
+    const Vec3 normal = e.differential.normal;
+    e.differential = Estimate{}.differential;
+    e.differential.normal = normal;
+  }
+  e.status = worse(plane.status(), status);
+  return e;
+}
+
+Estimate estimateOne(const Neighborhood& nb, const CurvatureOptions& options) {
+  Estimate e;
+  switch (options.method) {
+    case CurvatureMethod::mean: {
+      MeanFit fit;
+      fit.init(nb.query);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j)
+        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
+      e.status = fit.finalize();
+      if (e.status != FitStatus::undefined) {
+        e.differential.normal = fit.normal();
+        e.differential.meanCurvature = fit.meanCurvature();
+      }
+      return e;
+    }
+    case CurvatureMethod::shapeOperator: {
+      ShapeOperatorFit fit;
+      fit.init(nb.query, nb.normals[nb.queryIndex]);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j)
+        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
+      e.status = fit.finalize();
+      if (e.status != FitStatus::undefined) e.differential = fit.differential();
+      return e;
+    }
+    case CurvatureMethod::pca: {
+      PlaneFit fit;
+      fit.init(nb.query);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
+      e.status = fit.finalize();
+      if (e.status != FitStatus::undefined) e.differential.normal = fit.normal();
+      return e;
+    }
+    case CurvatureMethod::monge2: return heightField(nb, 2, false);
+    case CurvatureMethod::jet: return heightField(nb, options.degree, true);
+    case CurvatureMethod::sphere: {
+      SphereFit fit;
+      fit.init(nb.query, nb.scale);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
+      e.status = fit.finalize();
+      if (e.status != FitStatus::undefined) e.differential = fit.differential();
+      return e;
+    }
+    case CurvatureMethod::apss: {
+      OrientedSphereFit fit;
+      fit.init(nb.query, nb.scale);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j)
+        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
+      e.status = fit.finalize();
+      if (e.status != FitStatus::undefined) e.differential = fit.differential();
+      return e;
+    }
+  }
+  return e;
+}
+
+}  // namespace
+
+std::span<const std::string_view> curvatureMethodNames() { return kMethodNames; }
+
+std::string_view curvatureMethodName(CurvatureMethod method) { return kMethodNames[static_cast<std::size_t>(method)]; }
+
+CurvatureMethod parseCurvatureMethod(std::string_view name) {
+  for (std::size_t i = 0; i < kMethodNames.size(); ++i)
+    if (kMethodNames[i] == name) return static_cast<CurvatureMethod>(i);
+  std::string message = "unknown curvature method \"" + std::string(name) + "\"; valid methods are";
+  for (std::size_t i = 0; i < kMethodNames.size(); ++i) message += (i ? ", " : " ") + std::string(kMethodNames[i]);
+  throw std::invalid_argument(message);
+}
+
+bool needsOrientedNormals(CurvatureMethod method) {
+  return method == CurvatureMethod::mean || method == CurvatureMethod::shapeOperator || method == CurvatureMethod::apss;
+}
+
+Kernel defaultKernel(CurvatureMethod method) {
+  return method == CurvatureMethod::jet ? Kernel::constant : Kernel::biweight;
+}
+
+CurvatureEstimates estimateCurvature(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,
+                                     const CurvatureOptions& options, const ProgressFn& progress) {
+  const std::size_t n = points.size();
+  if (neighbors.size() != n)
+    throw std::invalid_argument("curvature: the neighbor lists are for " + std::to_string(neighbors.size()) +
+                                " points, the cloud has " + std::to_string(n));
+  if (!normals.empty() && normals.size() != n)
+    throw std::invalid_argument("curvature: " + std::to_string(normals.size()) + " normals for " +
+                                std::to_string(n) + " points");
+  if (normals.empty() && needsOrientedNormals(options.method))
+    throw std::invalid_argument("curvature: method " + std::string(curvatureMethodName(options.method)) +
+                                " needs oriented normals");
+  if (!(options.radius >= 0) || !std::isfinite(options.radius))
+    throw std::invalid_argument("curvature: the radius must be 0 or a positive finite number");
+  if (options.method == CurvatureMethod::jet && (options.degree < 1 || options.degree > HeightFieldFit::maxDegree))
+    throw std::invalid_argument("curvature: the jet degree must be 1 to 4, got " + std::to_string(options.degree));
+  for (Index j : neighbors.indices)
+    if (j >= n) throw std::invalid_argument("curvature: neighbor index " + std::to_string(j) + " out of range");
+
+  CurvatureEstimates out;
+  out.normal.resize(n);
+  out.kmin.resize(n);
+  out.kmax.resize(n);
+  out.meanCurvature.resize(n);
+  out.gaussCurvature.resize(n);
+  out.dmin.resize(n);
+  out.dmax.resize(n);
+  out.status.resize(n);
+  parallelFor(
+      n,
+      [&](std::size_t i) {
+        thread_local std::vector<double> weights;
+        const std::span<const Index> nbrs = neighbors.of(i);
+        const double r = neighborhoodWeights(points, nbrs, points[i], options.kernel, options.radius, weights);
+        const Neighborhood nb{points, normals, nbrs, weights, points[i], i, r > 0 ? r : 1.0};
+        Estimate e = estimateOne(nb, options);
+        if (!normals.empty() && e.status != FitStatus::undefined && e.differential.normal.dot(normals[i]) < 0)
+          flip(e.differential);
+        const SurfaceDifferential& d = e.differential;
+        out.normal[i] = d.normal;
+        out.kmin[i] = d.kmin;
+        out.kmax[i] = d.kmax;
+        out.meanCurvature[i] = d.meanCurvature;
+        out.gaussCurvature[i] = d.gaussCurvature;
+        out.dmin[i] = d.dmin;
+        out.dmax[i] = d.dmax;
+        out.status[i] = e.status;
+      },
+      progress);
+  return out;
+}
+
+}  // namespace pcflow

@@ -1,0 +1,77 @@
+// Per-point differential estimates from neighbor lists: the survey's
+// estimators (Table 1) as compositions of a kernel, a neighbor list and one
+// fit of geometry/fits/, the CurvatureEstimator node's algorithm.
+//
+//   CurvatureEstimates e = estimateCurvature(points, normals, knn, {.method = CurvatureMethod::jet, .degree = 4});
+//
+// Methods, and what they read:
+//   mean     MeanFit (eq. 13-16); oriented normals; H and the normal only
+//   shapeOperator  ShapeOperatorFit (eq. 22-24); oriented normals; no normal
+//            of its own (the query's is returned)
+//   pca      PlaneFit (eq. 26-28); the normal only (no curvature)
+//   monge2   PlaneFit frame, then a degree-2 HeightFieldFit (eq. 30-34)
+//   jet      PlaneFit frame, a degree-d HeightFieldFit, then the frame of
+//            that jet's own normal and a second fit of degree d in it
+//            (Cazals & Pouget 2005: the frame refined once)
+//   sphere   SphereFit (Pratt, eq. 44-46)
+//   apss     OrientedSphereFit (Guennebaud & Gross 2007); oriented normals
+// Quantities a method does not estimate are NaN, never 0.
+//
+// Signs: curvature is positive where the surface bends away from the output
+// normal (implicit_curvature.hpp). When input normals are given, every
+// estimate is turned to agree with the query's input normal, so outward
+// normals give an outward sphere H = +1/R; without them, the unsigned
+// methods keep the side of their own fit (PCA's arbitrary sign for monge2
+// and jet, u_q >= 0 for sphere), and the sign of H means only "relative to
+// this normal".
+#pragma once
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "pcflow/geometry/fits/fit_status.hpp"
+#include "pcflow/geometry/kernels.hpp"
+#include "pcflow/geometry/neighbor_lists.hpp"
+#include "pcflow/geometry/progress.hpp"
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+enum class CurvatureMethod { mean, shapeOperator, pca, monge2, jet, sphere, apss };
+
+// YAML names, in enum order: "Mean", "ShapeOperator", "PCA", "Monge2", "Jet",
+// "Sphere", "APSS".
+std::span<const std::string_view> curvatureMethodNames();
+std::string_view curvatureMethodName(CurvatureMethod method);
+// std::invalid_argument naming the valid methods for another name.
+CurvatureMethod parseCurvatureMethod(std::string_view name);
+// Methods that cannot run without oriented normals (mean, shapeOperator, apss).
+bool needsOrientedNormals(CurvatureMethod method);
+
+struct CurvatureOptions {
+  CurvatureMethod method = CurvatureMethod::jet;
+  Kernel kernel = Kernel::biweight;  // survey §6.1: quartic for all but Jet (constant)
+  double radius = 0;                 // kernel radius; 0: each neighborhood's farthest neighbor
+  int degree = 2;                    // jet: 1..4
+};
+
+// The survey's experimental kernel for a method (Table 2, "Exp."): constant
+// for jet, biweight (quartic) otherwise.
+Kernel defaultKernel(CurvatureMethod method);
+
+struct CurvatureEstimates {
+  std::vector<Vec3> normal;  // unit; NaN where the method gives none or the fit is undefined
+  std::vector<double> kmin, kmax, meanCurvature, gaussCurvature;
+  std::vector<Vec3> dmin, dmax;
+  std::vector<FitStatus> status;
+};
+
+// One estimate per point from its neighbor list (used as is). `normals` is
+// empty or one oriented unit normal per point. Parallel, bit-identical at any
+// thread count. std::invalid_argument when the lists or normals do not match
+// the cloud, the method needs normals that are missing, or an option is out
+// of range.
+CurvatureEstimates estimateCurvature(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,
+                                     const CurvatureOptions& options, const ProgressFn& progress = {});
+
+}  // namespace pcflow

@@ -1,0 +1,129 @@
+#include "pcflow/geometry/fits/height_field_fit.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace pcflow {
+
+namespace {
+
+// Smallest squared Cholesky pivot, relative to the largest, below which the
+// normal equations are called singular: points spread over a disk give about
+// 1e-4 at degree 4; points on a line leave a whole direction of the
+// polynomial space unconstrained (1e-16, rounding).
+constexpr double minPivotRatio = 1e-10;
+
+}  // namespace
+
+void HeightFieldFit::init(const Vec3& query, const TangentFrame& frame, const HeightFieldOptions& options) {
+  if (options.degree < 1 || options.degree > maxDegree)
+    throw std::invalid_argument("height field fit: the degree must be 1 to 4, got " + std::to_string(options.degree));
+  if (!(options.scale > 0) || !std::isfinite(options.scale))
+    throw std::invalid_argument("height field fit: the scale must be a positive finite number");
+  query_ = query;
+  frame_ = frame;
+  degree_ = options.degree;
+  scale_ = options.scale;
+  normalMatrix_.setZero();
+  rightHandSide_.setZero();
+  coefficients_.setZero();
+  neighborCount_ = 0;
+  status_ = FitStatus::undefined;
+}
+
+int HeightFieldFit::coefficientIndex(int i, int j) const {
+  const int total = i + j;  // monomials of lower total degree come first
+  return total * (total + 1) / 2 + j;
+}
+
+int HeightFieldFit::basis(double u, double v, Basis& phi) const {
+  phi.setZero();
+  for (int total = 0; total <= degree_; ++total)
+    for (int j = 0; j <= total; ++j) phi[coefficientIndex(total - j, j)] = std::pow(u, total - j) * std::pow(v, j);
+  return coefficientCount(degree_);
+}
+
+void HeightFieldFit::add(const Vec3& p, double w) {
+  if (!(w > 0.0) || !(w < std::numeric_limits<double>::infinity())) return;
+  const Vec3 q = (p - query_) / scale_;  // eq. 30, in the query's frame
+  Basis phi;
+  basis(q.dot(frame_.tangent), q.dot(frame_.bitangent), phi);
+  normalMatrix_.selfadjointView<Eigen::Lower>().rankUpdate(phi, w);
+  rightHandSide_ += w * q.dot(frame_.normal) * phi;
+  ++neighborCount_;
+}
+
+FitStatus HeightFieldFit::finalize() {
+  status_ = FitStatus::undefined;
+  coefficients_.setZero();
+  const int count = coefficientCount(degree_);
+  if (neighborCount_ < static_cast<std::size_t>(count)) return status_;
+  // eq. 31 as normal equations, scaled to unit trace so that the identity
+  // padding of the unused coefficients is commensurate with the rest.
+  Eigen::Matrix<double, maxCoefficients, maxCoefficients> m = normalMatrix_.selfadjointView<Eigen::Lower>();
+  const double trace = m.topLeftCorner(count, count).trace();
+  if (!(trace > 0) || !std::isfinite(trace)) return status_;
+  m /= trace;
+  for (int k = count; k < maxCoefficients; ++k) m(k, k) = 1;
+  const Eigen::LLT<decltype(m)> solver(m);
+  if (solver.info() != Eigen::Success) return status_;
+  const auto pivots = solver.matrixLLT().diagonal().head(count).cwiseAbs2();
+  if (!(pivots.minCoeff() > minPivotRatio * pivots.maxCoeff())) return status_;
+  coefficients_ = solver.solve(rightHandSide_ / trace);
+  if (!coefficients_.allFinite()) {
+    coefficients_.setZero();
+    return status_;
+  }
+  status_ = neighborCount_ < static_cast<std::size_t>(2 * count) ? FitStatus::unstable : FitStatus::stable;
+  return status_;
+}
+
+// In scaled coordinates (u~ = u / s, h~ = h / s): h = s h~, h_u = h~_u~,
+// h_uu = h~_u~u~ / s.
+double HeightFieldFit::height() const { return scale_ * coefficients_[0]; }
+
+Eigen::Vector2d HeightFieldFit::gradient() const {
+  return {coefficients_[coefficientIndex(1, 0)], coefficients_[coefficientIndex(0, 1)]};
+}
+
+Eigen::Vector3d HeightFieldFit::hessian() const {
+  if (degree_ < 2) return Eigen::Vector3d::Zero();
+  return Eigen::Vector3d(2 * coefficients_[coefficientIndex(2, 0)], coefficients_[coefficientIndex(1, 1)],
+                         2 * coefficients_[coefficientIndex(0, 2)]) /
+         scale_;
+}
+
+Vec3 HeightFieldFit::surfaceNormal() const {
+  const Eigen::Vector2d g = gradient();
+  return (frame_.normal - g.x() * frame_.tangent - g.y() * frame_.bitangent).normalized();
+}
+
+SurfaceDifferential HeightFieldFit::differential() const {
+  // X(u, v) = query + u t + v b + h(u, v) n: X_u = t + h_u n, X_v = b + h_v n.
+  const Eigen::Vector2d g = gradient();
+  const Eigen::Vector3d hs = hessian();
+  const Vec3 xu = frame_.tangent + g.x() * frame_.normal;
+  const Vec3 xv = frame_.bitangent + g.y() * frame_.normal;
+  const Vec3 normal = surfaceNormal();
+  // Second fundamental form with the fitted surface's unit normal N, signed
+  // as pcflow signs curvature: II_ab = -X_ab . N = -h_ab (n . N).
+  const double nDotN = frame_.normal.dot(normal);
+  Eigen::Matrix2d second;
+  second << -hs[0] * nDotN, -hs[1] * nDotN, -hs[1] * nDotN, -hs[2] * nDotN;
+  // In an orthonormal basis (e1, e2) of the tangent plane, where the shape
+  // operator I^-1 II is the symmetric G^-T II G^-1 with G = [e_i . X_a].
+  const Vec3 e1 = xu.normalized();
+  const Vec3 e2 = normal.cross(e1);
+  Eigen::Matrix2d frameChange;
+  frameChange << e1.dot(xu), e1.dot(xv), e2.dot(xu), e2.dot(xv);
+  const Eigen::Matrix2d inverse = frameChange.inverse();
+  const Eigen::Matrix2d shape = inverse.transpose() * second * inverse;
+  return fromTangentShapeOperator(normal, e1, e2, shape(0, 0), 0.5 * (shape(0, 1) + shape(1, 0)), shape(1, 1));
+}
+
+}  // namespace pcflow

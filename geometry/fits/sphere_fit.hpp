@@ -1,0 +1,98 @@
+// geometry/fits/sphere_fit.hpp — algebraic spheres (survey §4.2.3):
+// f(x) = u_c + u_l . x + u_q |x|^2 (eq. 44), Pratt-normalised so that
+// |grad f| = 1 on the sphere (|u_l|^2 - 4 u_c u_q = 1), read at the query:
+// n = u_l / |u_l| (eq. 45), H = 2 u_q (eq. 46), kmin = kmax = H.
+//
+//   SphereFit          Pratt 1987: positions only, the sphere minimising
+//                      sum w f(p)^2 under the Pratt normalisation (the
+//                      smallest non-negative eigenvalue of A u = lambda C u).
+//   OrientedSphereFit  Guennebaud & Gross 2007 (APSS): positions and oriented
+//                      normals, the closed form that fits grad f to the
+//                      normals and f = 0 to the points.
+//
+// Both work in the query's frame, scaled by the neighborhood size (`scale`),
+// so the sums stay of order 1 whatever the units and offsets. An algebraic
+// sphere degenerates smoothly into a plane (u_q -> 0): a flat neighborhood
+// gives H = 0, not an overflow. Signs: OrientedSphereFit's normal follows the
+// input normals; SphereFit has none to follow and is turned so that u_q >= 0
+// (H >= 0, the normal towards the outside of the fitted sphere), unless
+// orientToward() names a direction (the query's normal, say).
+#pragma once
+#include <cstddef>
+
+#include "pcflow/geometry/fits/fit_status.hpp"
+#include "pcflow/geometry/implicit_curvature.hpp"
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+// u_c, u_l, u_q of eq. 44 in the frame x' = (x - query) / scale.
+struct AlgebraicSphere {
+  double uc = 0;
+  Vec3 ul = Vec3::Zero();
+  double uq = 0;
+
+  double prattNorm2() const { return ul.squaredNorm() - 4 * uc * uq; }
+  // Divides by the Pratt norm; false (and unchanged) when it is not positive.
+  bool normalize();
+  // Normal, curvatures and (umbilic: tangentBasis) directions at the query,
+  // in the cloud's units.
+  SurfaceDifferential differential(double scale) const;
+};
+
+// Neighbors a sphere needs (4 points determine one), and the count below
+// which a fit is called unstable.
+inline constexpr std::size_t sphereMinNeighbors = 4;
+inline constexpr std::size_t sphereStableNeighbors = 8;
+
+class SphereFit {
+ public:
+  // scale > 0 and finite (std::invalid_argument otherwise).
+  void init(const Vec3& query, double scale);
+  void add(const Vec3& p, double w);
+  // undefined: fewer than 4 neighbors, collinear points, or no admissible
+  // eigenvector; unstable: fewer than 8 neighbors.
+  FitStatus finalize();
+  // Turns the sphere (u -> -u) so that its normal at the query has a
+  // non-negative component along `direction`; call after finalize().
+  void orientToward(const Vec3& direction);
+  FitStatus status() const { return status_; }
+  const AlgebraicSphere& sphere() const { return sphere_; }
+  SurfaceDifferential differential() const { return sphere_.differential(scale_); }
+
+ private:
+  Vec3 query_ = Vec3::Zero();
+  double scale_ = 1;
+  double weightSum_ = 0;
+  Eigen::Matrix<double, 5, 5> moments_;  // sum w a a^T, a = (1, q, |q|^2)
+  std::size_t neighborCount_ = 0;
+  AlgebraicSphere sphere_;
+  FitStatus status_ = FitStatus::undefined;
+};
+
+class OrientedSphereFit {
+ public:
+  void init(const Vec3& query, double scale);
+  // `normal` is the neighbor's oriented unit normal.
+  void add(const Vec3& p, const Vec3& normal, double w);
+  // undefined: fewer than 4 neighbors, all at one place, or a degenerate
+  // sphere; unstable: fewer than 8.
+  FitStatus finalize();
+  FitStatus status() const { return status_; }
+  const AlgebraicSphere& sphere() const { return sphere_; }
+  SurfaceDifferential differential() const { return sphere_.differential(scale_); }
+
+ private:
+  Vec3 query_ = Vec3::Zero();
+  double scale_ = 1;
+  double weightSum_ = 0;
+  Vec3 sumP_ = Vec3::Zero();
+  Vec3 sumN_ = Vec3::Zero();
+  double sumDotPN_ = 0;
+  double sumDotPP_ = 0;
+  std::size_t neighborCount_ = 0;
+  AlgebraicSphere sphere_;
+  FitStatus status_ = FitStatus::undefined;
+};
+
+}  // namespace pcflow

@@ -1,0 +1,96 @@
+// CurvatureEstimator: the survey's differential estimators (Table 1) on each
+// point's neighbor list: normal, principal curvatures and directions, H, K.
+#include "pcflow/geometry/curvature_estimation.hpp"
+
+#include "pcflow/graph/neighbors.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/lengths.hpp"
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow::nodes {
+
+static std::vector<std::string> methodChoices() {
+  std::vector<std::string> names;
+  for (auto name : curvatureMethodNames()) names.emplace_back(name);
+  return names;
+}
+
+static std::vector<std::string> kernelChoices() {
+  std::vector<std::string> names{"default"};
+  for (auto name : kernelNames) names.emplace_back(name);
+  return names;
+}
+
+static NodeSpec curvatureEstimatorSpec() {
+  return NodeSpec("CurvatureEstimator",
+                  "Normal, principal curvatures and directions, mean and Gauss curvature of each neighborhood "
+                  "(the survey's estimators)")
+      .category("curvature")
+      .version(1)
+      .input("points", typeOf<PointCloud>(),
+             {.needsFor =
+                  [](const ParamValues& params) {
+                    const auto method = parseCurvatureMethod(std::get<std::string>(params.at("method")));
+                    return needsOrientedNormals(method) ? std::vector<std::string>{"normal"}
+                                                        : std::vector<std::string>{};
+                  },
+              .doc = "with oriented `normal` for Mean, ShapeOperator and APSS; when present, every estimate takes its sign"})
+      .input("neighbors", typeOf<Neighbors>(), {.doc = "each point's neighborhood (KNN or RadiusGraph)"})
+      .output("points", typeOf<PointCloud>(),
+              {.adds = {"normal", "kmin", "kmax", "mean_curvature", "gauss_curvature", "dmin", "dmax",
+                        "curvature_status"},
+               .doc = "NaN where a method does not estimate a quantity or the fit is undefined; status 0 stable / "
+                      "1 unstable / 2 undefined"})
+      .param(Param::choice("method", methodChoices()).def("Jet").doc(
+          "Mean: local averaging (survey eq. 13-16); ShapeOperator: least-squares map from positions to normals "
+          "(eq. 22-24); PCA: plane fit, the normal only (eq. 26-28); Monge2: "
+          "quadric height field over the PCA plane (eq. 32-34); Jet: osculating jet of `degree`, its frame "
+          "refined once (Cazals-Pouget); Sphere: Pratt's algebraic sphere (eq. 44-46); APSS: the oriented "
+          "algebraic sphere (Guennebaud-Gross)"))
+      .param(Param::choice("kernel", kernelChoices()).def("default").doc(
+          "weight Ω(d / radius); default: the survey's experiments (Table 2): constant for Jet, biweight otherwise"))
+      .param(Param::length("radius").def("auto").above(0).allowAuto("each neighborhood's farthest neighbor").doc(
+          "kernel support radius"))
+      .param(Param::integer("degree").def(2).min(1).max(4).doc(
+          "Jet: polynomial degree; needs (d+1)(d+2)/2 neighbors (6 for 2, 15 for 4)"))
+      .doc("Curvature is positive where the surface bends away from the output normal: with outward normals in, "
+           "a sphere of radius R gets H = 1/R. Without input normals, Monge2, Jet and Sphere keep the side of "
+           "their own fit (Sphere: H >= 0), so H is a signed value relative to the `normal` they output. "
+           "Frames are centred at the query point. Fit status: undefined with too few neighbors for the "
+           "method or a degenerate (collinear) neighborhood, unstable with fewer than about twice the minimum.");
+}
+
+static void runCurvatureEstimator(NodeContext& context) {
+  const PointCloud& cloud = context.in<PointCloud>("points");
+  const Neighbors& neighbors = context.in<Neighbors>("neighbors");
+  CurvatureOptions options;
+  options.method = parseCurvatureMethod(context.text("method"));
+  options.kernel = context.text("kernel") == "default" ? defaultKernel(options.method) : parseKernel(context.text("kernel"));
+  if (context.length("radius").unit != LengthUnit::automatic) options.radius = resolveLength(context, "radius", cloud);
+  options.degree = static_cast<int>(context.integer("degree"));
+  const std::span<const Vec3> normals = cloud.has("normal") ? cloud.vectors("normal") : std::span<const Vec3>();
+  CurvatureEstimates e = estimateCurvature(cloud.positions(), normals, neighbors, options, context.progress(cloud.size()));
+
+  std::vector<double> status(e.status.size());
+  std::size_t undefined = 0;
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    status[i] = static_cast<double>(e.status[i]);
+    undefined += e.status[i] == FitStatus::undefined;
+  }
+  if (undefined)
+    context.warn(std::to_string(undefined) + " of " + std::to_string(cloud.size()) +
+                 " estimates are undefined (too few or degenerate neighbors): NaN");
+  PointCloud result = cloud.with(Column::scalars("kmin", std::move(e.kmin)))
+                          .with(Column::scalars("kmax", std::move(e.kmax)))
+                          .with(Column::scalars("mean_curvature", std::move(e.meanCurvature)))
+                          .with(Column::scalars("gauss_curvature", std::move(e.gaussCurvature)))
+                          .with(Column::vectors("dmin", std::move(e.dmin)))
+                          .with(Column::vectors("dmax", std::move(e.dmax)))
+                          .with(Column::scalars("curvature_status", std::move(status), true))
+                          .with(Column::vectors("normal", std::move(e.normal)));
+  context.set("points", std::move(result));
+}
+
+void addCurvatureEstimator(Registry& registry) { registry.add(curvatureEstimatorSpec(), runCurvatureEstimator); }
+
+}  // namespace pcflow::nodes
