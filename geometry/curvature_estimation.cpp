@@ -9,6 +9,8 @@
 
 #include "pcflow/geometry/fits/height_field_fit.hpp"
 #include "pcflow/geometry/fits/mean_fit.hpp"
+#include "pcflow/geometry/fits/normal_covariance_fit.hpp"
+#include "pcflow/geometry/fits/parabolic_cylinder_fit.hpp"
 #include "pcflow/geometry/fits/plane_fit.hpp"
 #include "pcflow/geometry/fits/shape_operator_fit.hpp"
 #include "pcflow/geometry/fits/sphere_fit.hpp"
@@ -19,7 +21,9 @@ namespace pcflow {
 
 namespace {
 
-constexpr std::array<std::string_view, 7> kMethodNames = {"Mean", "ShapeOperator", "PCA", "Monge2", "Jet", "Sphere", "APSS"};
+constexpr std::array<std::string_view, 11> kMethodNames = {"Mean",  "NormCov2D", "NormCov3D", "ShapeOperator",
+                                                           "PCA",   "Monge2",    "PCMLS",     "Jet",
+                                                           "Sphere", "APSS",     "UnorientedSphere"};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 FitStatus worse(FitStatus a, FitStatus b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
@@ -57,9 +61,12 @@ struct Neighborhood {
   double scale;
 };
 
-// Monge2 and Jet: a height field over the PCA frame (survey §6.1), and for
-// Jet a second one over the frame of the first one's normal.
-Estimate heightField(const Neighborhood& nb, int degree, bool refineFrame) {
+// Monge2, PCMLS and Jet: a height field over the PCA frame (survey §6.1);
+// for Jet a second one over the frame of the first one's normal, for PCMLS
+// a parabolic cylinder along the quadric's dominant direction.
+enum class HeightFieldModel { quadric, parabolicCylinder, refinedJet };
+
+Estimate heightField(const Neighborhood& nb, int degree, HeightFieldModel model) {
   Estimate e;
   PlaneFit plane;
   plane.init(nb.query);
@@ -71,8 +78,19 @@ Estimate heightField(const Neighborhood& nb, int degree, bool refineFrame) {
     for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
     return fit.finalize();
   };
-  FitStatus status = fitIn({plane.tangent(), plane.bitangent(), plane.normal()});
-  if (status != FitStatus::undefined && refineFrame) {
+  const TangentFrame pcaFrame{plane.tangent(), plane.bitangent(), plane.normal()};
+  FitStatus status = fitIn(pcaFrame);
+  if (status != FitStatus::undefined && model == HeightFieldModel::parabolicCylinder) {
+    ParabolicCylinderFit cylinder;
+    cylinder.init(nb.query, pcaFrame, dominantDirection(fit.hessian()), nb.scale);
+    for (std::size_t j = 0; j < nb.indices.size(); ++j) cylinder.add(nb.points[nb.indices[j]], nb.weights[j]);
+    const FitStatus cylinderStatus = cylinder.finalize();
+    if (cylinderStatus == FitStatus::undefined) return e;
+    e.differential = cylinder.differential();
+    e.status = worse(plane.status(), worse(status, cylinderStatus));
+    return e;
+  }
+  if (status != FitStatus::undefined && model == HeightFieldModel::refinedJet) {
     const Vec3 normal = fit.surfaceNormal();
     const auto [t1, t2] = tangentBasis(normal);
     status = fitIn({t1, t2, normal});
@@ -103,6 +121,22 @@ Estimate estimateOne(const Neighborhood& nb, const CurvatureOptions& options) {
       }
       return e;
     }
+    case CurvatureMethod::normCov2D:
+    case CurvatureMethod::normCov3D: {
+      // the PCA frame (survey §6.1), its normal turned to the query's input normal
+      PlaneFit plane;
+      plane.init(nb.query);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j) plane.add(nb.points[nb.indices[j]], nb.weights[j]);
+      if (plane.finalize() == FitStatus::undefined) return e;
+      const Vec3 frameNormal = plane.normal().dot(nb.normals[nb.queryIndex]) < 0 ? -plane.normal() : plane.normal();
+      NormalCovarianceFit fit;
+      fit.init(nb.query, frameNormal);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j)
+        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
+      e.status = worse(plane.status(), fit.finalize());
+      if (e.status != FitStatus::undefined) e.differential = fit.differential();
+      return e;
+    }
     case CurvatureMethod::shapeOperator: {
       ShapeOperatorFit fit;
       fit.init(nb.query, nb.normals[nb.queryIndex]);
@@ -120,8 +154,9 @@ Estimate estimateOne(const Neighborhood& nb, const CurvatureOptions& options) {
       if (e.status != FitStatus::undefined) e.differential.normal = fit.normal();
       return e;
     }
-    case CurvatureMethod::monge2: return heightField(nb, 2, false);
-    case CurvatureMethod::jet: return heightField(nb, options.degree, true);
+    case CurvatureMethod::monge2: return heightField(nb, 2, HeightFieldModel::quadric);
+    case CurvatureMethod::pcmls: return heightField(nb, 2, HeightFieldModel::parabolicCylinder);
+    case CurvatureMethod::jet: return heightField(nb, options.degree, HeightFieldModel::refinedJet);
     case CurvatureMethod::sphere: {
       SphereFit fit;
       fit.init(nb.query, nb.scale);
@@ -132,6 +167,15 @@ Estimate estimateOne(const Neighborhood& nb, const CurvatureOptions& options) {
     }
     case CurvatureMethod::apss: {
       OrientedSphereFit fit;
+      fit.init(nb.query, nb.scale);
+      for (std::size_t j = 0; j < nb.indices.size(); ++j)
+        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
+      e.status = fit.finalize();
+      if (e.status != FitStatus::undefined) e.differential = fit.differential();
+      return e;
+    }
+    case CurvatureMethod::unorientedSphere: {
+      UnorientedSphereFit fit;
       fit.init(nb.query, nb.scale);
       for (std::size_t j = 0; j < nb.indices.size(); ++j)
         fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
@@ -157,8 +201,10 @@ CurvatureMethod parseCurvatureMethod(std::string_view name) {
   throw std::invalid_argument(message);
 }
 
-bool needsOrientedNormals(CurvatureMethod method) {
-  return method == CurvatureMethod::mean || method == CurvatureMethod::shapeOperator || method == CurvatureMethod::apss;
+bool needsNormals(CurvatureMethod method) {
+  return method == CurvatureMethod::mean || method == CurvatureMethod::normCov2D ||
+         method == CurvatureMethod::normCov3D || method == CurvatureMethod::shapeOperator ||
+         method == CurvatureMethod::apss || method == CurvatureMethod::unorientedSphere;
 }
 
 Kernel defaultKernel(CurvatureMethod method) {
@@ -174,9 +220,10 @@ CurvatureEstimates estimateCurvature(Positions points, std::span<const Vec3> nor
   if (!normals.empty() && normals.size() != n)
     throw std::invalid_argument("curvature: " + std::to_string(normals.size()) + " normals for " +
                                 std::to_string(n) + " points");
-  if (normals.empty() && needsOrientedNormals(options.method))
+  if (normals.empty() && needsNormals(options.method))
     throw std::invalid_argument("curvature: method " + std::string(curvatureMethodName(options.method)) +
-                                " needs oriented normals");
+                                " needs input normals" +
+                                (options.method == CurvatureMethod::unorientedSphere ? "" : ", oriented"));
   if (!(options.radius >= 0) || !std::isfinite(options.radius))
     throw std::invalid_argument("curvature: the radius must be 0 or a positive finite number");
   if (options.method == CurvatureMethod::jet && (options.degree < 1 || options.degree > HeightFieldFit::maxDegree))

@@ -6,15 +6,21 @@
 //
 // Methods, and what they read:
 //   mean     MeanFit (eq. 13-16); oriented normals; H and the normal only
+//   normCov2D, normCov3D  NormalCovarianceFit (eq. 21, eq. 17) in the PCA
+//            frame; oriented normals; unsigned: |k|, H >= 0 (the two are one
+//            computation, see normal_covariance_fit.hpp)
 //   shapeOperator  ShapeOperatorFit (eq. 22-24); oriented normals; no normal
 //            of its own (the query's is returned)
 //   pca      PlaneFit (eq. 26-28); the normal only (no curvature)
 //   monge2   PlaneFit frame, then a degree-2 HeightFieldFit (eq. 30-34)
+//   pcmls    Monge2's quadric, then ParabolicCylinderFit along its dominant
+//            direction (eq. 35-37): K = 0
 //   jet      PlaneFit frame, a degree-d HeightFieldFit, then the frame of
 //            that jet's own normal and a second fit of degree d in it
 //            (Cazals & Pouget 2005: the frame refined once)
 //   sphere   SphereFit (Pratt, eq. 44-46)
 //   apss     OrientedSphereFit (Guennebaud & Gross 2007); oriented normals
+//   unorientedSphere  UnorientedSphereFit (Chen et al. 2013); normals of any sign
 // Quantities a method does not estimate are NaN, never 0.
 //
 // Signs: curvature is positive where the surface bends away from the output
@@ -37,16 +43,17 @@
 
 namespace pcflow {
 
-enum class CurvatureMethod { mean, shapeOperator, pca, monge2, jet, sphere, apss };
+enum class CurvatureMethod { mean, normCov2D, normCov3D, shapeOperator, pca, monge2, pcmls, jet, sphere, apss, unorientedSphere };
 
-// YAML names, in enum order: "Mean", "ShapeOperator", "PCA", "Monge2", "Jet",
-// "Sphere", "APSS".
+// YAML names, in enum order: "Mean", "NormCov2D", "NormCov3D", "ShapeOperator",
+// "PCA", "Monge2", "PCMLS", "Jet", "Sphere", "APSS", "UnorientedSphere".
 std::span<const std::string_view> curvatureMethodNames();
 std::string_view curvatureMethodName(CurvatureMethod method);
 // std::invalid_argument naming the valid methods for another name.
 CurvatureMethod parseCurvatureMethod(std::string_view name);
-// Methods that cannot run without oriented normals (mean, shapeOperator, apss).
-bool needsOrientedNormals(CurvatureMethod method);
+// Methods that cannot run without input normals: oriented ones for mean,
+// normCov2D/3D, shapeOperator and apss, of any sign for unorientedSphere.
+bool needsNormals(CurvatureMethod method);
 
 struct CurvatureOptions {
   CurvatureMethod method = CurvatureMethod::jet;

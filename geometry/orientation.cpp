@@ -13,26 +13,20 @@ namespace pcflow {
 
 namespace {
 
-// The neighbor lists in both directions, between usable points only.
-NeighborLists symmetricGraph(std::span<const Vec3> normals, const NeighborLists& neighbors) {
-  const std::size_t n = normals.size();
-  std::vector<std::size_t> degree(n, 0);
-  auto eachEdge = [&](auto&& visit) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (Index j : neighbors.of(i))
-        if (j != i && isUsableNormal(normals[i]) && isUsableNormal(normals[j])) visit(i, static_cast<std::size_t>(j));
-  };
-  eachEdge([&](std::size_t i, std::size_t j) { ++degree[i], ++degree[j]; });
-  NeighborLists graph;
-  graph.offsets.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) graph.offsets[i + 1] = graph.offsets[i] + degree[i];
-  graph.indices.resize(graph.offsets.back());
-  std::vector<std::size_t> fill(graph.offsets.begin(), graph.offsets.end() - 1);
-  eachEdge([&](std::size_t i, std::size_t j) {
-    graph.indices[fill[i]++] = static_cast<Index>(j);
-    graph.indices[fill[j]++] = static_cast<Index>(i);
-  });
-  return graph;
+// The lists reversed: point i's in-neighbors, the points whose lists hold
+// i. With the lists themselves (the out-neighbors) they give the symmetric
+// graph the tree grows on, without a second copy of the out-edges.
+NeighborLists reversedLists(const NeighborLists& neighbors) {
+  const std::size_t n = neighbors.size();
+  NeighborLists reversed;
+  reversed.offsets.assign(n + 1, 0);
+  for (Index i : neighbors.indices) ++reversed.offsets[i + 1];
+  for (std::size_t i = 0; i < n; ++i) reversed.offsets[i + 1] += reversed.offsets[i];
+  reversed.indices.resize(neighbors.indices.size());
+  std::vector<std::size_t> fill(reversed.offsets.begin(), reversed.offsets.end() - 1);
+  for (std::size_t j = 0; j < n; ++j)
+    for (Index i : neighbors.of(j)) reversed.indices[fill[i]++] = static_cast<Index>(j);
+  return reversed;
 }
 
 }  // namespace
@@ -50,7 +44,7 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
 
   Orientation result;
   result.normals.assign(normals.begin(), normals.end());
-  const NeighborLists graph = symmetricGraph(normals, neighbors);
+  const NeighborLists incoming = reversedLists(neighbors);
   std::vector<char> done(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (!isUsableNormal(normals[i])) {
@@ -69,16 +63,22 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
   auto grow = [&](std::size_t root) {
     ++result.components;
     done[root] = 1;
-    auto push = [&](std::size_t from) {
-      for (Index to : graph.of(from)) {
-        if (done[to]) continue;
-        const std::pair<double, Index> edge(1 - std::abs(result.normals[from].dot(result.normals[to])),
-                                            static_cast<Index>(from));
-        if (edge < best[to]) {
-          best[to] = edge;
-          frontier.emplace(edge.first, to, edge.second);
-        }
+    // Unusable points are `done` from the start and the point itself is
+    // done when it pushes, so neither is ever queued. The order in which
+    // edges are offered does not matter: each is judged against best[to]
+    // alone, and equal edges are equal tuples.
+    auto offer = [&](std::size_t from, Index to) {
+      if (done[to]) return;
+      const std::pair<double, Index> edge(1 - std::abs(result.normals[from].dot(result.normals[to])),
+                                          static_cast<Index>(from));
+      if (edge < best[to]) {
+        best[to] = edge;
+        frontier.emplace(edge.first, to, edge.second);
       }
+    };
+    auto push = [&](std::size_t from) {
+      for (Index to : neighbors.of(from)) offer(from, to);
+      for (Index to : incoming.of(from)) offer(from, to);
     };
     push(root);
     while (!frontier.empty()) {
@@ -103,7 +103,9 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
   // every other component from its highest point (ties: the lowest index)
   std::vector<Index> byHeight(n);
   for (std::size_t i = 0; i < n; ++i) byHeight[i] = static_cast<Index>(i);
-  std::stable_sort(byHeight.begin(), byHeight.end(), [&](Index a, Index b) { return points[a].z() > points[b].z(); });
+  std::sort(byHeight.begin(), byHeight.end(), [&](Index a, Index b) {
+    return points[a].z() > points[b].z() || (points[a].z() == points[b].z() && a < b);
+  });
   for (Index top : byHeight)
     if (!done[top]) {
       turnUp(top);

@@ -31,10 +31,11 @@ static NodeSpec curvatureEstimatorSpec() {
              {.needsFor =
                   [](const ParamValues& params) {
                     const auto method = parseCurvatureMethod(std::get<std::string>(params.at("method")));
-                    return needsOrientedNormals(method) ? std::vector<std::string>{"normal"}
+                    return needsNormals(method) ? std::vector<std::string>{"normal"}
                                                         : std::vector<std::string>{};
                   },
-              .doc = "with oriented `normal` for Mean, ShapeOperator and APSS; when present, every estimate takes its sign"})
+              .doc = "with `normal` for Mean, NormCov2D/3D, ShapeOperator, APSS (oriented) and UnorientedSphere (any sign); when "
+                     "present, every estimate takes the sign of the point's own normal"})
       .input("neighbors", typeOf<Neighbors>(), {.doc = "each point's neighborhood (KNN or RadiusGraph)"})
       .output("points", typeOf<PointCloud>(),
               {.adds = {"normal", "kmin", "kmax", "mean_curvature", "gauss_curvature", "dmin", "dmax",
@@ -42,11 +43,14 @@ static NodeSpec curvatureEstimatorSpec() {
                .doc = "NaN where a method does not estimate a quantity or the fit is undefined; status 0 stable / "
                       "1 unstable / 2 undefined"})
       .param(Param::choice("method", methodChoices()).def("Jet").doc(
-          "Mean: local averaging (survey eq. 13-16); ShapeOperator: least-squares map from positions to normals "
+          "Mean: local averaging (survey eq. 13-16); NormCov2D, NormCov3D: covariance of the normals (eq. 21, 17; "
+          "one computation, unsigned); ShapeOperator: least-squares map from positions to normals "
           "(eq. 22-24); PCA: plane fit, the normal only (eq. 26-28); Monge2: "
-          "quadric height field over the PCA plane (eq. 32-34); Jet: osculating jet of `degree`, its frame "
+          "quadric height field over the PCA plane (eq. 32-34); PCMLS: parabolic cylinder along the quadric's "
+          "dominant direction, K = 0 (eq. 35-37); Jet: osculating jet of `degree`, its frame "
           "refined once (Cazals-Pouget); Sphere: Pratt's algebraic sphere (eq. 44-46); APSS: the oriented "
-          "algebraic sphere (Guennebaud-Gross)"))
+          "algebraic sphere (Guennebaud-Gross); UnorientedSphere: the sphere whose gradient best aligns with "
+          "normals of any sign (Chen et al. 2013)"))
       .param(Param::choice("kernel", kernelChoices()).def("default").doc(
           "weight Ω(d / radius); default: the survey's experiments (Table 2): constant for Jet, biweight otherwise"))
       .param(Param::length("radius").def("auto").above(0).allowAuto("each neighborhood's farthest neighbor").doc(

@@ -4,8 +4,8 @@
 //
 //   pcflow_neighborhoods make-data DIR [--bunny FILE] [--n N] [--quality-n N]
 //   pcflow_neighborhoods knn|normals POINTS.bin [--threads T] [--k K] [--repeats R] [--out NORMALS.bin]
-//   pcflow_neighborhoods orient POINTS.bin [--method mst|scale_space|viewpoint] [...as above]
-//   pcflow_neighborhoods quality NORMALS.bin TRUTH.bin
+//   pcflow_neighborhoods orient POINTS.bin [--method mst|mst_shared_knn|scale_space|viewpoint] [...as above]
+//   pcflow_neighborhoods quality NORMALS.bin TRUTH.bin POINTS.bin
 //
 // Timed, per repeat and from scratch each time:
 //   knn      knnAll (tree build included), k nearest with the point itself;
@@ -13,7 +13,9 @@
 //   orient   on PCA normals computed first (not timed): mst = knnAll +
 //            orientByMst, scale_space = estimateSpacing + orientByScaleSpace
 //            (the OrientNormals node's auto radius), viewpoint =
-//            orientTowardViewpoint from the bounding box centre.
+//            orientTowardViewpoint from the bounding box centre;
+//            mst_shared_knn = orientByMst alone, on the KNN the PCA used
+//            (what pipelines/normals.yaml does: one KNN node feeds both).
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 
@@ -171,7 +173,12 @@ int runOperation(const Args& args) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(args.threads));
   const std::vector<Vec3> points = readBin(args.input);
   std::vector<Vec3> unoriented;
-  if (args.op == "orient") unoriented = pcaNormals(points, args.k);
+  NeighborLists sharedKnn;
+  if (args.op == "orient") {
+    sharedKnn = knnAll(points, {.k = args.k});
+    unoriented = pcaFrames(points, sharedKnn).normal;
+    if (args.method != "mst_shared_knn") sharedKnn = {};
+  }
 
   std::vector<double> seconds;
   double check = 0;
@@ -188,8 +195,9 @@ int runOperation(const Args& args) {
     }
     if (args.op == "normals") {
       result = pcaNormals(points, args.k);
-    } else if (args.method == "mst") {
-      Orientation o = orientByMst(points, unoriented, knnAll(points, {.k = args.k}));
+    } else if (args.method == "mst" || args.method == "mst_shared_knn") {
+      Orientation o = args.method == "mst" ? orientByMst(points, unoriented, knnAll(points, {.k = args.k}))
+                                           : orientByMst(points, unoriented, sharedKnn);
       result = std::move(o.normals);
       notOriented = o.unoriented;
     } else if (args.method == "scale_space") {
@@ -202,7 +210,7 @@ int runOperation(const Args& args) {
       Orientation o = orientTowardViewpoint(points, unoriented, 0.5 * (box.min + box.max));
       result = std::move(o.normals);
     } else {
-      throw std::invalid_argument("unknown method '" + args.method + "' (mst, scale_space, viewpoint)");
+      throw std::invalid_argument("unknown method '" + args.method + "' (mst, mst_shared_knn, scale_space, viewpoint)");
     }
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
@@ -223,28 +231,35 @@ int runOperation(const Args& args) {
   return 0;
 }
 
-// The fraction of normals whose sign agrees with the truth, up to one
-// global flip; normals at exactly 90 degrees (or zero) count as wrong.
-int quality(const fs::path& normalsFile, const fs::path& truthFile) {
+// Prints two fractions: of normals whose sign agrees with the truth, up to
+// one global flip (normals at exactly 90 degrees, or zero, count as wrong),
+// and of points whose normal agrees in sign with its nearest neighbor's
+// (consistency, which needs no truth: bunny100k's true normals are
+// themselves flipped on whole patches).
+int quality(const fs::path& normalsFile, const fs::path& truthFile, const fs::path& pointsFile) {
   const std::vector<Vec3> normals = readBin(normalsFile);
   const std::vector<Vec3> truth = readBin(truthFile);
-  if (normals.size() != truth.size()) throw std::runtime_error("the two files have different counts");
-  std::size_t agree = 0, disagree = 0;
+  const std::vector<Vec3> points = readBin(pointsFile);
+  if (normals.size() != truth.size() || normals.size() != points.size())
+    throw std::runtime_error("the three files have different counts");
+  std::size_t agree = 0, disagree = 0, consistent = 0;
+  const NeighborLists nearest = knnAll(points, {.k = 1, .includeSelf = false});
   for (std::size_t i = 0; i < normals.size(); ++i) {
     const double d = normals[i].dot(truth[i]);
     agree += d > 0;
     disagree += d < 0;
+    consistent += normals[i].dot(normals[nearest.of(i)[0]]) > 0;
   }
   const double n = static_cast<double>(std::max<std::size_t>(normals.size(), 1));
-  std::printf("{\"agree\":%.6f}\n", static_cast<double>(std::max(agree, disagree)) / n);
+  std::printf("%.6f %.6f\n", static_cast<double>(std::max(agree, disagree)) / n, static_cast<double>(consistent) / n);
   return 0;
 }
 
 int usage() {
   std::cerr << "usage: pcflow_neighborhoods make-data DIR [--bunny FILE] [--n N] [--quality-n N]\n"
                "       pcflow_neighborhoods knn|normals|orient POINTS.bin [--threads T] [--k K] [--repeats R]\n"
-               "                            [--method mst|scale_space|viewpoint] [--out NORMALS.bin]\n"
-               "       pcflow_neighborhoods quality NORMALS.bin TRUTH.bin\n";
+               "                            [--method mst|mst_shared_knn|scale_space|viewpoint] [--out NORMALS.bin]\n"
+               "       pcflow_neighborhoods quality NORMALS.bin TRUTH.bin POINTS.bin\n";
   return 2;
 }
 
@@ -272,7 +287,7 @@ int main(int argc, char** argv) {
     if (op == "make-data")
       return makeData(positional.at(0), std::stoul(option("n", "1000000")), std::stoul(option("quality-n", "200000")),
                       option("bunny", ""));
-    if (op == "quality") return quality(positional.at(0), positional.at(1));
+    if (op == "quality") return quality(positional.at(0), positional.at(1), positional.at(2));
     if (op != "knn" && op != "normals" && op != "orient") return usage();
     Args args{.op = op, .input = positional.at(0), .out = option("out", ""), .method = option("method", "mst")};
     args.threads = std::stoi(option("threads", "1"));

@@ -98,21 +98,19 @@ Eigen::Vector3d HeightFieldFit::hessian() const {
          scale_;
 }
 
-Vec3 HeightFieldFit::surfaceNormal() const {
-  const Eigen::Vector2d g = gradient();
-  return (frame_.normal - g.x() * frame_.tangent - g.y() * frame_.bitangent).normalized();
-}
+Vec3 HeightFieldFit::surfaceNormal() const { return differential().normal; }
 
-SurfaceDifferential HeightFieldFit::differential() const {
+SurfaceDifferential HeightFieldFit::differential() const { return heightFieldDifferential(frame_, gradient(), hessian()); }
+
+SurfaceDifferential heightFieldDifferential(const TangentFrame& frame, const Eigen::Vector2d& g,
+                                            const Eigen::Vector3d& hs) {
   // X(u, v) = query + u t + v b + h(u, v) n: X_u = t + h_u n, X_v = b + h_v n.
-  const Eigen::Vector2d g = gradient();
-  const Eigen::Vector3d hs = hessian();
-  const Vec3 xu = frame_.tangent + g.x() * frame_.normal;
-  const Vec3 xv = frame_.bitangent + g.y() * frame_.normal;
-  const Vec3 normal = surfaceNormal();
+  const Vec3 xu = frame.tangent + g.x() * frame.normal;
+  const Vec3 xv = frame.bitangent + g.y() * frame.normal;
+  const Vec3 normal = (frame.normal - g.x() * frame.tangent - g.y() * frame.bitangent).normalized();
   // Second fundamental form with the fitted surface's unit normal N, signed
   // as pcflow signs curvature: II_ab = -X_ab . N = -h_ab (n . N).
-  const double nDotN = frame_.normal.dot(normal);
+  const double nDotN = frame.normal.dot(normal);
   Eigen::Matrix2d second;
   second << -hs[0] * nDotN, -hs[1] * nDotN, -hs[1] * nDotN, -hs[2] * nDotN;
   // In an orthonormal basis (e1, e2) of the tangent plane, where the shape

@@ -40,6 +40,13 @@ struct HeightFieldOptions {
   double scale = 1;    // > 0: the neighborhood's size, for conditioning
 };
 
+// Normal, principal curvatures and directions at (0, 0) of the graph
+// h(u, v) over `frame` whose first derivatives there are `gradient`
+// (h_u, h_v) and second ones `hessian` (h_uu, h_uv, h_vv); the normal is on
+// the side of the frame's. Shared by every height-field model.
+SurfaceDifferential heightFieldDifferential(const TangentFrame& frame, const Eigen::Vector2d& gradient,
+                                            const Eigen::Vector3d& hessian);
+
 class HeightFieldFit {
  public:
   static constexpr int maxDegree = 4;

@@ -101,17 +101,13 @@ FitStatus SphereFit::finalize() {
   }
   if (!std::isfinite(best)) return status_;
   sphere_ = {chosen[0], chosen.segment<3>(1), chosen[4]};
-  if (sphere_.uq < 0) sphere_ = {-sphere_.uc, -sphere_.ul, -sphere_.uq};
+  if (sphere_.uq < 0) sphere_.flip();
   if (!(sphere_.ul.squaredNorm() > 0)) {
     sphere_ = {};
     return status_;
   }
   status_ = neighborCount_ < sphereStableNeighbors ? FitStatus::unstable : FitStatus::stable;
   return status_;
-}
-
-void SphereFit::orientToward(const Vec3& direction) {
-  if (sphere_.ul.dot(direction) < 0) sphere_ = {-sphere_.uc, -sphere_.ul, -sphere_.uq};
 }
 
 // ---- OrientedSphereFit (APSS) ----------------------------------------------
@@ -154,6 +150,62 @@ FitStatus OrientedSphereFit::finalize() {
   sphere.ul = meanN - 2 * sphere.uq * meanP;
   sphere.uc = -sphere.ul.dot(meanP) - sphere.uq * sumDotPP_ / weightSum_;
   if (!sphere.normalize() || !(sphere.ul.squaredNorm() > 0)) return status_;
+  sphere_ = sphere;
+  status_ = neighborCount_ < sphereStableNeighbors ? FitStatus::unstable : FitStatus::stable;
+  return status_;
+}
+
+// ---- UnorientedSphereFit (Chen et al. 2013) --------------------------------
+
+void UnorientedSphereFit::init(const Vec3& query, double scale) {
+  checkScale(scale);
+  query_ = query;
+  scale_ = scale;
+  weightSum_ = sumDotPP_ = 0;
+  alignment_.setZero();
+  gradientNorm_.setZero();
+  sumP_.setZero();
+  neighborCount_ = 0;
+  sphere_ = {};
+  status_ = FitStatus::undefined;
+}
+
+void UnorientedSphereFit::add(const Vec3& p, const Vec3& normal, double w) {
+  if (!usableWeight(w) || !normal.allFinite()) return;
+  const Vec3 q = (p - query_) / scale_;
+  Eigen::Vector4d a;
+  a << normal, 2 * normal.dot(q);
+  alignment_ += w * a * a.transpose();
+  Eigen::Matrix<double, 3, 4> b;
+  b << Mat3::Identity(), 2 * q;
+  gradientNorm_ += w * b.transpose() * b;
+  weightSum_ += w;
+  sumP_ += w * q;
+  sumDotPP_ += w * q.squaredNorm();
+  ++neighborCount_;
+}
+
+FitStatus UnorientedSphereFit::finalize() {
+  status_ = FitStatus::undefined;
+  sphere_ = {};
+  if (neighborCount_ < sphereMinNeighbors || !(weightSum_ > 0)) return status_;
+  const Vec3 meanP = sumP_ / weightSum_;
+  const double spread = sumDotPP_ / weightSum_ - meanP.squaredNorm();
+  if (!(spread > collinear * (sumDotPP_ / weightSum_)) || !std::isfinite(spread)) return status_;
+  // max v^T A v / v^T Q v: Q is positive definite once the points are not
+  // all at one place, so this is a symmetric-definite eigenproblem; the
+  // largest eigenvalue's vector is (u_l, u_q).
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix4d> solver(alignment_ / weightSum_,
+                                                                          gradientNorm_ / weightSum_);
+  if (solver.info() != Eigen::Success || !(solver.eigenvalues()[3] > 0)) return status_;
+  const Eigen::Vector4d v = solver.eigenvectors().col(3);
+  if (!v.allFinite()) return status_;
+  AlgebraicSphere sphere;
+  sphere.ul = v.head<3>();
+  sphere.uq = v[3];
+  sphere.uc = -(sphere.ul.dot(meanP) + sphere.uq * sumDotPP_ / weightSum_);  // f = 0 on average
+  if (!sphere.normalize() || !(sphere.ul.squaredNorm() > 0)) return status_;
+  if (sphere.uq < 0) sphere.flip();
   sphere_ = sphere;
   status_ = neighborCount_ < sphereStableNeighbors ? FitStatus::unstable : FitStatus::stable;
   return status_;

@@ -9,6 +9,10 @@
 //   OrientedSphereFit  Guennebaud & Gross 2007 (APSS): positions and oriented
 //                      normals, the closed form that fits grad f to the
 //                      normals and f = 0 to the points.
+//   UnorientedSphereFit  Chen et al. 2013: positions and normals of any sign,
+//                      the gradient field most aligned with the normal lines:
+//                      max sum w (n . grad f(p))^2 under sum w |grad f(p)|^2 = 1,
+//                      then u_c puts the points on f = 0.
 //
 // Both work in the query's frame, scaled by the neighborhood size (`scale`),
 // so the sums stay of order 1 whatever the units and offsets. An algebraic
@@ -35,6 +39,16 @@ struct AlgebraicSphere {
   double prattNorm2() const { return ul.squaredNorm() - 4 * uc * uq; }
   // Divides by the Pratt norm; false (and unchanged) when it is not positive.
   bool normalize();
+  // u -> -u: the same sphere, its normal and curvature turned.
+  void flip() {
+    uc = -uc;
+    ul = -ul;
+    uq = -uq;
+  }
+  // Flips when the normal at the query has a negative component along `direction`.
+  void orientToward(const Vec3& direction) {
+    if (ul.dot(direction) < 0) flip();
+  }
   // Normal, curvatures and (umbilic: tangentBasis) directions at the query,
   // in the cloud's units.
   SurfaceDifferential differential(double scale) const;
@@ -55,7 +69,7 @@ class SphereFit {
   FitStatus finalize();
   // Turns the sphere (u -> -u) so that its normal at the query has a
   // non-negative component along `direction`; call after finalize().
-  void orientToward(const Vec3& direction);
+  void orientToward(const Vec3& direction) { sphere_.orientToward(direction); }
   FitStatus status() const { return status_; }
   const AlgebraicSphere& sphere() const { return sphere_; }
   SurfaceDifferential differential() const { return sphere_.differential(scale_); }
@@ -89,6 +103,34 @@ class OrientedSphereFit {
   Vec3 sumP_ = Vec3::Zero();
   Vec3 sumN_ = Vec3::Zero();
   double sumDotPN_ = 0;
+  double sumDotPP_ = 0;
+  std::size_t neighborCount_ = 0;
+  AlgebraicSphere sphere_;
+  FitStatus status_ = FitStatus::undefined;
+};
+
+class UnorientedSphereFit {
+ public:
+  void init(const Vec3& query, double scale);
+  // `normal`: the neighbor's unit normal, either sign.
+  void add(const Vec3& p, const Vec3& normal, double w);
+  // undefined: fewer than 4 neighbors, all at one place, or no admissible
+  // eigenvector (the survey's pitfall: the guard is here, not a NaN later);
+  // unstable: fewer than 8.
+  FitStatus finalize();
+  // As SphereFit::orientToward: the fit has no sign of its own.
+  void orientToward(const Vec3& direction) { sphere_.orientToward(direction); }
+  FitStatus status() const { return status_; }
+  const AlgebraicSphere& sphere() const { return sphere_; }
+  SurfaceDifferential differential() const { return sphere_.differential(scale_); }
+
+ private:
+  Vec3 query_ = Vec3::Zero();
+  double scale_ = 1;
+  double weightSum_ = 0;
+  Eigen::Matrix4d alignment_;  // sum w a a^T, a = (n, 2 n.p): n . grad f = a . (u_l, u_q)
+  Eigen::Matrix4d gradientNorm_;  // sum w B^T B, B = [I | 2p]: grad f = B (u_l, u_q)
+  Vec3 sumP_ = Vec3::Zero();
   double sumDotPP_ = 0;
   std::size_t neighborCount_ = 0;
   AlgebraicSphere sphere_;

@@ -44,9 +44,11 @@ TEST_CASE("curvature on a sphere: sphere fits exact, polynomial fits close, sign
   // |q̄_t| / R toward it, which leaks |q̄_t|^2 / R into the height; relative
   // to H r^2 / 4 that is 2 / k_eff: 7% for k = 30 uniform weights, about 13%
   // with the biweight's effective k_eff ~ k / 2. Measured 11%.
-  // ShapeOperator is exact too: on a sphere n_i - n = (p_i - x) / R exactly.
+  // ShapeOperator and the normal covariances are exact too: on a sphere
+  // n_i - n = (p_i - x) / R exactly, in any tangent frame.
   for (const Case& c : {Case{CurvatureMethod::sphere, 2, 1e-6}, Case{CurvatureMethod::apss, 2, 1e-6},
-                        Case{CurvatureMethod::shapeOperator, 2, 1e-6},
+                        Case{CurvatureMethod::shapeOperator, 2, 1e-6}, Case{CurvatureMethod::unorientedSphere, 2, 1e-6},
+                        Case{CurvatureMethod::normCov2D, 2, 1e-6}, Case{CurvatureMethod::normCov3D, 2, 1e-6},
                         Case{CurvatureMethod::jet, 4, 1e-4}, Case{CurvatureMethod::jet, 2, 2e-2},
                         Case{CurvatureMethod::monge2, 2, 2e-2}, Case{CurvatureMethod::mean, 2, 0.15}}) {
     INFO(curvatureMethodName(c.method) << " degree " << c.degree);
@@ -64,6 +66,17 @@ TEST_CASE("curvature on a sphere: sphere fits exact, polynomial fits close, sign
   for (std::size_t i = 0; i < inward.size(); ++i) inward[i] = -sphere.normal[i];
   const CurvatureEstimates turned = estimateCurvature(sphere.positions, inward, knn, {.method = CurvatureMethod::jet, .degree = 4});
   CHECK(rmsError(turned.meanCurvature, std::vector<double>(truth.size(), -2.0)) < 2e-4);
+  // normals of random signs: UnorientedSphere still finds |H| = 1/R, each
+  // point's sign that of its own normal
+  std::vector<Vec3> mixed(sphere.normal);
+  std::vector<double> signedTruth(truth);
+  for (std::size_t i = 0; i < mixed.size(); i += 3) {
+    mixed[i] = -mixed[i];
+    signedTruth[i] = -signedTruth[i];
+  }
+  const CurvatureEstimates unoriented =
+      estimateCurvature(sphere.positions, mixed, knn, {.method = CurvatureMethod::unorientedSphere});
+  CHECK(rmsError(unoriented.meanCurvature, signedTruth) < 2e-6);
 }
 
 TEST_CASE("curvature on a torus: the degree-4 jet follows kmin and kmax, directions included", "[curvature]") {
@@ -86,7 +99,8 @@ TEST_CASE("curvature on a plane is zero, what a method does not estimate is NaN,
   const SampledShape plane = sampleShape({.shape = Shape::plane, .count = 3000, .seed = 3});
   const NeighborLists knn = knnAll(plane.positions, {.k = 20});
   for (CurvatureMethod method : {CurvatureMethod::monge2, CurvatureMethod::jet, CurvatureMethod::sphere,
-                                 CurvatureMethod::apss, CurvatureMethod::mean, CurvatureMethod::shapeOperator}) {
+                                 CurvatureMethod::apss, CurvatureMethod::mean, CurvatureMethod::shapeOperator,
+                                 CurvatureMethod::unorientedSphere, CurvatureMethod::normCov2D, CurvatureMethod::pcmls}) {
     INFO(curvatureMethodName(method));
     const CurvatureEstimates e = estimateCurvature(plane.positions, plane.normal, knn, {.method = method, .degree = 3});
     for (double h : e.meanCurvature) CHECK(std::abs(h) < 1e-9);
@@ -99,7 +113,7 @@ TEST_CASE("curvature on a plane is zero, what a method does not estimate is NaN,
   CHECK(std::isnan(mean.dmax[0].x()));
 
   CHECK_THROWS_WITH(estimateCurvature(plane.positions, {}, knn, {.method = CurvatureMethod::apss}),
-                    Catch::Contains("needs oriented normals"));
+                    Catch::Contains("needs input normals, oriented"));
   CHECK_THROWS_WITH(estimateCurvature(plane.positions, {}, knn, {.method = CurvatureMethod::jet, .degree = 5}),
                     Catch::Contains("degree must be 1 to 4"));
   CHECK_THROWS_WITH(parseCurvatureMethod("Jets"), Catch::Contains("Monge2"));

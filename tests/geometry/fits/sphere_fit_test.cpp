@@ -118,3 +118,21 @@ TEST_CASE("sphere fits of a plane give H = 0, too few or collinear points are un
   for (int i = 0; i < 6; ++i) apss.add(Vec3(0.1, 0.1, 0.1), Vec3::UnitZ(), 1.0);
   CHECK(apss.finalize() == FitStatus::undefined);  // all at one place
 }
+
+TEST_CASE("unoriented sphere fit: normals of any sign give H = 1/R, orientToward picks the side", "[fits][sphere]") {
+  const Patch patch = spherePatch(Vec3(-0.3, 0.1, 0.2), 0.8, Vec3(0.2, -1, 0.4), 0.35, 40, 4);
+  UnorientedSphereFit fit;
+  fit.init(patch.query, 0.25);
+  for (std::size_t i = 0; i < patch.points.size(); ++i)
+    fit.add(patch.points[i], i % 2 ? patch.normals[i] : Vec3(-patch.normals[i]), 1.0);
+  REQUIRE(fit.finalize() == FitStatus::stable);
+  // exact data: the normal lines are those of the sphere, whatever their signs
+  CHECK(fit.differential().meanCurvature == Approx(1 / 0.8).margin(1e-9));
+  CHECK(fit.differential().normal.dot(patch.queryNormal) == Approx(1).margin(1e-9));
+  fit.orientToward(-patch.queryNormal);
+  CHECK(fit.differential().meanCurvature == Approx(-1 / 0.8).margin(1e-9));
+
+  fit.init(Vec3::Zero(), 0.1);
+  for (int i = 0; i < 6; ++i) fit.add(Vec3(0.1, 0.1, 0.1), Vec3::UnitZ(), 1.0);
+  CHECK(fit.finalize() == FitStatus::undefined);  // all at one place
+}
