@@ -16,8 +16,8 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-constexpr std::array<std::string_view, 7> kShapeNames = {"sphere", "torus", "ellipsoid", "plane",
-                                                         "wave1",  "wave2", "sharp"};
+constexpr std::array<std::string_view, 9> kShapeNames = {"sphere", "torus", "ellipsoid",  "plane", "wave1",
+                                                         "wave2",  "sharp", "paraboloid", "saddle"};
 
 // A sample and the first two derivatives of its implicit function there.
 struct SurfacePoint {
@@ -131,6 +131,16 @@ HeightDerivatives heightField(const SampleOptions& options, double x, double y) 
       }
       break;
     }
+    case Shape::paraboloid:
+    case Shape::saddle: {
+      const double a = options.quadricCoefficient, sign = options.shape == Shape::saddle ? -1.0 : 1.0;
+      h.f = a * (x * x + sign * y * y);
+      h.fx = 2 * a * x;
+      h.fy = 2 * sign * a * y;
+      h.fxx = 2 * a;
+      h.fyy = 2 * sign * a;
+      break;
+    }
     default:  // plane: f = 0
       break;
   }
@@ -150,6 +160,7 @@ HeightDerivatives heightField(const SampleOptions& options, double x, double y) 
 //     so |g'| <= sqrt(2) e^{-1/2} / s and, by the triangle inequality over
 //     the two troughs, |f_x| <= 2 sqrt(2) e^{-1/2} / s (≈ 17.2 for s = 0.1;
 //     the default's acceptance rate is about 1/7).
+//   paraboloid, saddle: |∇f| = 2|a| |(x, y)| <= 2 |a| sqrt(2) w on the square.
 double stretchBound(const SampleOptions& options) {
   switch (options.shape) {
     case Shape::wave1:
@@ -159,6 +170,11 @@ double stretchBound(const SampleOptions& options) {
     }
     case Shape::sharp: {
       const double slope = 2 * std::sqrt(2.0) * std::exp(-0.5) / options.sharpWidth;
+      return std::sqrt(1 + slope * slope);
+    }
+    case Shape::paraboloid:
+    case Shape::saddle: {
+      const double slope = 2 * std::abs(options.quadricCoefficient) * std::sqrt(2.0) * options.halfWidth;
       return std::sqrt(1 + slope * slope);
     }
     default:
@@ -217,6 +233,8 @@ void validate(const SampleOptions& options) {
     case Shape::wave1:
     case Shape::wave2:
     case Shape::sharp:
+    case Shape::paraboloid:
+    case Shape::saddle:
       requirePositive(options.halfWidth, "halfWidth");
       if (options.shape == Shape::wave1 || options.shape == Shape::wave2) {
         requireFinite(options.waveAmplitude, "waveAmplitude");
@@ -226,6 +244,8 @@ void validate(const SampleOptions& options) {
         requireFinite(options.sharpCenter, "sharpCenter");
         requirePositive(options.sharpWidth, "sharpWidth");
       }
+      if (options.shape == Shape::paraboloid || options.shape == Shape::saddle)
+        requireFinite(options.quadricCoefficient, "quadricCoefficient");
       break;
   }
 }
@@ -258,7 +278,9 @@ SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progres
           case Shape::plane:
           case Shape::wave1:
           case Shape::wave2:
-          case Shape::sharp: point = sampleHeightField(options, bound, rng); break;
+          case Shape::sharp:
+          case Shape::paraboloid:
+          case Shape::saddle: point = sampleHeightField(options, bound, rng); break;
         }
         const SurfaceDifferential truth = implicitSurfaceDifferential(point.gradient, point.hessian);
         result.positions[i] = point.position;

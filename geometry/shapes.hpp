@@ -14,6 +14,8 @@
 //   wave1      f = A cos(ω x)                                waveAmplitude A, waveFrequency ω
 //   wave2      f = A cos(ω x) cos(ω y)                       waveAmplitude A, waveFrequency ω
 //   sharp      f = -exp(-(x - c)^2 / s^2) - exp(-(x + c)^2 / s^2)   sharpCenter c, sharpWidth s
+//   paraboloid f = a (x^2 + y^2)                             quadricCoefficient a
+//   saddle     f = a (x^2 - y^2)                             quadricCoefficient a
 // With the defaults the torus spans [-1.35, 1.35] in x and y and sharp dips
 // to z ≈ -1.02 near x = ±0.1; all others lie in [-1, 1]^3.
 //
@@ -40,7 +42,7 @@
 
 namespace pcflow {
 
-enum class Shape { sphere, torus, ellipsoid, plane, wave1, wave2, sharp };
+enum class Shape { sphere, torus, ellipsoid, plane, wave1, wave2, sharp, paraboloid, saddle };
 
 struct SampleOptions {
   Shape shape = Shape::sphere;
@@ -57,6 +59,7 @@ struct SampleOptions {
   double waveFrequency = 5;       // wave1, wave2: ω (radians per unit length)
   double sharpCenter = 0.1;       // sharp: the two troughs sit at x = ±c
   double sharpWidth = 0.1;        // sharp: s > 0 (the default s^2 = 0.01)
+  double quadricCoefficient = 0.5;  // paraboloid, saddle: a (z in [0, 1] and [-0.5, 0.5] with w = 1)
 };
 
 // One array per quantity, all of length `count`; names follow the

@@ -124,3 +124,25 @@ TEST_CASE("curvature on a plane is zero, what a method does not estimate is NaN,
   CHECK(countStatus(onLine, FitStatus::undefined) == line.size());
   CHECK(std::isnan(onLine.meanCurvature[7]));
 }
+
+TEST_CASE("curvature on a saddle: negative K everywhere, kmin < 0 < kmax, from the jet and the sphere fits' limits", "[curvature]") {
+  // z = (x^2 - y^2) / 2 over [-1, 1]^2: K = -1 / (1 + x^2 + y^2)^2 < 0, a
+  // point of every kind of sign mix; the degree-4 jet over 30 neighbors
+  // (disk radius about 0.04) is accurate to O(r^3), ~1e-4 here. A sphere fit
+  // cannot represent K < 0 (kmin = kmax), which the test states.
+  const SampledShape saddle = sampleShape({.shape = Shape::saddle, .count = 20000, .seed = 4});
+  const NeighborLists knn = knnAll(saddle.positions, {.k = 30});
+  const CurvatureEstimates jet =
+      estimateCurvature(saddle.positions, saddle.normal, knn, {.method = CurvatureMethod::jet, .kernel = Kernel::constant, .degree = 4});
+  std::vector<double> interiorK, interiorTruth;  // away from the square's border, where neighborhoods are one-sided
+  for (std::size_t i = 0; i < saddle.positions.size(); ++i)
+    if (std::abs(saddle.positions[i].x()) < 0.9 && std::abs(saddle.positions[i].y()) < 0.9) {
+      interiorK.push_back(jet.gaussCurvature[i]);
+      interiorTruth.push_back(saddle.gaussCurvature[i]);
+      CHECK(jet.kmin[i] < 0);
+      CHECK(jet.kmax[i] > 0);
+    }
+  CHECK(rmsError(interiorK, interiorTruth) < 1e-2);
+  const CurvatureEstimates sphere = estimateCurvature(saddle.positions, saddle.normal, knn, {.method = CurvatureMethod::apss});
+  CHECK(sphere.gaussCurvature[0] >= 0);
+}

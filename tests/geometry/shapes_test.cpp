@@ -28,8 +28,8 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-const auto kAllShapes = {Shape::sphere, Shape::torus, Shape::ellipsoid, Shape::plane,
-                         Shape::wave1,  Shape::wave2, Shape::sharp};
+const auto kAllShapes = {Shape::sphere, Shape::torus, Shape::ellipsoid,  Shape::plane, Shape::wave1,
+                         Shape::wave2,  Shape::sharp, Shape::paraboloid, Shape::saddle};
 
 // The height fields with the default options, written out again here (not
 // taken from shapes.cpp): f and its derivatives.
@@ -45,6 +45,10 @@ Height heightOf(Shape shape, double x, double y) {
     const double cx = std::cos(5 * x), sx = std::sin(5 * x), cy = std::cos(5 * y),
                  sy = std::sin(5 * y);
     h = {0.2 * cx * cy, -sx * cy, -cx * sy, -5 * cx * cy, 5 * sx * sy, -5 * cx * cy};
+  } else if (shape == Shape::paraboloid) {  // z = (x^2 + y^2) / 2
+    h = {0.5 * (x * x + y * y), x, y, 1, 0, 1};
+  } else if (shape == Shape::saddle) {  // z = (x^2 - y^2) / 2
+    h = {0.5 * (x * x - y * y), x, -y, 1, 0, -1};
   } else if (shape == Shape::sharp) {
     // z = -e1 - e2, e = exp(-100 t^2) with t = x ∓ 0.1:
     // dz/dx = Σ 200 t e, d2z/dx2 = Σ (200 - 40000 t^2) e.
@@ -60,7 +64,7 @@ Height heightOf(Shape shape, double x, double y) {
 
 bool isHeightField(Shape shape) {
   return shape == Shape::plane || shape == Shape::wave1 || shape == Shape::wave2 ||
-         shape == Shape::sharp;
+         shape == Shape::sharp || shape == Shape::paraboloid || shape == Shape::saddle;
 }
 
 // The options every test here uses: defaults, except a non-unit sphere
@@ -474,14 +478,14 @@ TEST_CASE("sampleShape reports progress for every sample", "[shapes]") {
 }
 
 TEST_CASE("shape names round-trip and unknown names list the valid ones", "[shapes]") {
-  REQUIRE(pcflow::shapeNames().size() == 7);
+  REQUIRE(pcflow::shapeNames().size() == 9);
   for (const std::string_view name : pcflow::shapeNames())
     CHECK(pcflow::shapeName(pcflow::parseShape(name)) == name);
   CHECK(pcflow::parseShape("wave2") == Shape::wave2);
   CHECK(pcflow::shapeName(Shape::sharp) == "sharp");
   CHECK_THROWS_WITH(pcflow::parseShape("cube"),
                     "unknown shape \"cube\"; valid shapes: sphere, torus, ellipsoid, plane, wave1, "
-                    "wave2, sharp");
+                    "wave2, sharp, paraboloid, saddle");
   CHECK_THROWS_AS(pcflow::parseShape("Sphere"), std::invalid_argument);
 }
 
