@@ -61,6 +61,29 @@ struct Neighborhood {
   double scale;
 };
 
+// Feeds a fit every neighbor with its weight (and, for fits of oriented
+// points, its normal), then finalizes it.
+template <class Fit>
+FitStatus fitPositions(Fit& fit, const Neighborhood& nb) {
+  for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
+  return fit.finalize();
+}
+template <class Fit>
+FitStatus fitWithNormals(Fit& fit, const Neighborhood& nb) {
+  for (std::size_t j = 0; j < nb.indices.size(); ++j)
+    fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
+  return fit.finalize();
+}
+
+// A fit's differential as the estimate, unless the fit is undefined.
+template <class Fit>
+Estimate estimateFrom(const Fit& fit, FitStatus status) {
+  Estimate e;
+  e.status = status;
+  if (status != FitStatus::undefined) e.differential = fit.differential();
+  return e;
+}
+
 // Monge2, PCMLS and Jet: a height field over the PCA frame (survey §6.1);
 // for Jet a second one over the frame of the first one's normal, for PCMLS
 // a parabolic cylinder along the quadric's dominant direction.
@@ -70,21 +93,18 @@ Estimate heightField(const Neighborhood& nb, int degree, HeightFieldModel model)
   Estimate e;
   PlaneFit plane;
   plane.init(nb.query);
-  for (std::size_t j = 0; j < nb.indices.size(); ++j) plane.add(nb.points[nb.indices[j]], nb.weights[j]);
-  if (plane.finalize() == FitStatus::undefined) return e;
+  if (fitPositions(plane, nb) == FitStatus::undefined) return e;
   HeightFieldFit fit;
   auto fitIn = [&](const TangentFrame& frame) {
     fit.init(nb.query, frame, {.degree = degree, .scale = nb.scale});
-    for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
-    return fit.finalize();
+    return fitPositions(fit, nb);
   };
   const TangentFrame pcaFrame{plane.tangent(), plane.bitangent(), plane.normal()};
   FitStatus status = fitIn(pcaFrame);
   if (status != FitStatus::undefined && model == HeightFieldModel::parabolicCylinder) {
     ParabolicCylinderFit cylinder;
     cylinder.init(nb.query, pcaFrame, dominantDirection(fit.hessian()), nb.scale);
-    for (std::size_t j = 0; j < nb.indices.size(); ++j) cylinder.add(nb.points[nb.indices[j]], nb.weights[j]);
-    const FitStatus cylinderStatus = cylinder.finalize();
+    const FitStatus cylinderStatus = fitPositions(cylinder, nb);
     if (cylinderStatus == FitStatus::undefined) return e;
     e.differential = cylinder.differential();
     e.status = worse(plane.status(), worse(status, cylinderStatus));
@@ -112,9 +132,7 @@ Estimate estimateOne(const Neighborhood& nb, const CurvatureOptions& options) {
     case CurvatureMethod::mean: {
       MeanFit fit;
       fit.init(nb.query);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j)
-        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
-      e.status = fit.finalize();
+      e.status = fitWithNormals(fit, nb);
       if (e.status != FitStatus::undefined) {
         e.differential.normal = fit.normal();
         e.differential.meanCurvature = fit.meanCurvature();
@@ -126,31 +144,22 @@ Estimate estimateOne(const Neighborhood& nb, const CurvatureOptions& options) {
       // the PCA frame (survey §6.1), its normal turned to the query's input normal
       PlaneFit plane;
       plane.init(nb.query);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j) plane.add(nb.points[nb.indices[j]], nb.weights[j]);
-      if (plane.finalize() == FitStatus::undefined) return e;
+      if (fitPositions(plane, nb) == FitStatus::undefined) return e;
       const Vec3 frameNormal = plane.normal().dot(nb.normals[nb.queryIndex]) < 0 ? -plane.normal() : plane.normal();
       NormalCovarianceFit fit;
       fit.init(nb.query, frameNormal);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j)
-        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
-      e.status = worse(plane.status(), fit.finalize());
-      if (e.status != FitStatus::undefined) e.differential = fit.differential();
-      return e;
+      const FitStatus status = fitWithNormals(fit, nb);
+      return estimateFrom(fit, status == FitStatus::undefined ? status : worse(plane.status(), status));
     }
     case CurvatureMethod::shapeOperator: {
       ShapeOperatorFit fit;
       fit.init(nb.query, nb.normals[nb.queryIndex]);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j)
-        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
-      e.status = fit.finalize();
-      if (e.status != FitStatus::undefined) e.differential = fit.differential();
-      return e;
+      return estimateFrom(fit, fitWithNormals(fit, nb));
     }
     case CurvatureMethod::pca: {
       PlaneFit fit;
       fit.init(nb.query);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
-      e.status = fit.finalize();
+      e.status = fitPositions(fit, nb);
       if (e.status != FitStatus::undefined) e.differential.normal = fit.normal();
       return e;
     }
@@ -160,28 +169,17 @@ Estimate estimateOne(const Neighborhood& nb, const CurvatureOptions& options) {
     case CurvatureMethod::sphere: {
       SphereFit fit;
       fit.init(nb.query, nb.scale);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j) fit.add(nb.points[nb.indices[j]], nb.weights[j]);
-      e.status = fit.finalize();
-      if (e.status != FitStatus::undefined) e.differential = fit.differential();
-      return e;
+      return estimateFrom(fit, fitPositions(fit, nb));
     }
     case CurvatureMethod::apss: {
       OrientedSphereFit fit;
       fit.init(nb.query, nb.scale);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j)
-        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
-      e.status = fit.finalize();
-      if (e.status != FitStatus::undefined) e.differential = fit.differential();
-      return e;
+      return estimateFrom(fit, fitWithNormals(fit, nb));
     }
     case CurvatureMethod::unorientedSphere: {
       UnorientedSphereFit fit;
       fit.init(nb.query, nb.scale);
-      for (std::size_t j = 0; j < nb.indices.size(); ++j)
-        fit.add(nb.points[nb.indices[j]], nb.normals[nb.indices[j]], nb.weights[j]);
-      e.status = fit.finalize();
-      if (e.status != FitStatus::undefined) e.differential = fit.differential();
-      return e;
+      return estimateFrom(fit, fitWithNormals(fit, nb));
     }
   }
   return e;
