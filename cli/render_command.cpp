@@ -44,13 +44,13 @@ std::string renderPipeline(const RenderArgs& args, const std::optional<std::file
 PointCloud mergedCloud(std::vector<SceneCloud> clouds) {
   if (clouds.size() == 1) return nodes::toPointCloud(std::move(clouds.front().table));
   PointTable merged;
-  std::vector<double> scan;
+  std::vector<std::int32_t> scan;
   for (std::size_t c = 0; c < clouds.size(); ++c) {
     const PointTable& table = clouds[c].table;
     merged.positions.insert(merged.positions.end(), table.positions.begin(), table.positions.end());
-    scan.insert(scan.end(), table.positions.size(), static_cast<double>(c));
+    scan.insert(scan.end(), table.positions.size(), static_cast<std::int32_t>(c));
   }
-  merged.columns.push_back({.name = "scan", .width = 1, .integer = true, .values = std::move(scan)});
+  merged.columns.push_back({.name = "scan", .width = 1, .values = pcflow::ColumnValues(std::move(scan))});
   return nodes::toPointCloud(std::move(merged));
 }
 

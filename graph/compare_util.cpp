@@ -19,7 +19,7 @@ std::string joinNames(const std::vector<std::string>& names) {
 nlohmann::json summarizeColumn(const Column& column) {
   nlohmann::json summary;
   summary["width"] = column.width();
-  if (column.integer()) summary["integer"] = true;
+  if (column.type() != ColumnType::f64) summary["type"] = columnTypeName(column.type());
   const std::size_t rows = column.rows();
   nlohmann::json minimum = nlohmann::json::array(), maximum = nlohmann::json::array(),
                  mean = nlohmann::json::array();
@@ -134,8 +134,10 @@ static double angleDegrees(const Vec3& a, const Vec3& b, bool signFree) {
 void compareColumn(const Column& expected, const Column& actual, const std::vector<std::size_t>& match,
                    const CompareTolerance& tolerance, CompareReport& report) {
   const std::string what = "column '" + expected.name() + "'";
-  if (expected.width() != actual.width() || expected.integer() != actual.integer()) {
-    report.fail(what + ": width or integer flag differs");
+  if (expected.width() != actual.width() || expected.type() != actual.type()) {
+    report.fail(what + ": width or type differs (" + std::to_string(expected.width()) + " " +
+                std::string(columnTypeName(expected.type())) + " expected, " + std::to_string(actual.width()) + " " +
+                std::string(columnTypeName(actual.type())) + " found)");
     return;
   }
   const std::size_t rows = expected.rows();

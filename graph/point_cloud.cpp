@@ -12,30 +12,38 @@ namespace pcflow {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 buffers are read as doubles");
 
-Column::Column(std::string name, int width, bool integer, std::shared_ptr<const void> owner,
-               const double* data, std::size_t count)
-    : name_(std::move(name)), width_(width), integer_(integer), owner_(std::move(owner)),
-      data_(data), count_(count) {}
+Column::Column(std::string name, int width, std::shared_ptr<const Buffer> buffer)
+    : name_(std::move(name)), width_(width), buffer_(std::move(buffer)) {}
 
-Column Column::fromValues(std::string name, int width, bool integer, std::vector<double> values) {
+Column Column::fromValues(std::string name, int width, ColumnValues values) {
   if (width < 1) throw std::invalid_argument("column '" + name + "': width must be at least 1");
   if (values.size() % static_cast<std::size_t>(width) != 0)
     throw std::invalid_argument("column '" + name + "': value count is not a multiple of its width");
-  auto owner = std::make_shared<const std::vector<double>>(std::move(values));
-  const double* data = owner->data();
-  const std::size_t count = owner->size();
-  return Column(std::move(name), width, integer, std::move(owner), data, count);
+  auto buffer = std::make_shared<Buffer>();
+  buffer->type = values.type();
+  buffer->count = values.size();
+  std::visit(
+      [&](auto& storage) {
+        using Storage = std::decay_t<decltype(storage)>;
+        auto owner = std::make_shared<const Storage>(std::move(storage));
+        buffer->data = owner->data();
+        buffer->owner = std::move(owner);
+      },
+      values.storage());
+  return Column(std::move(name), width, std::move(buffer));
 }
 
-Column Column::scalars(std::string name, std::vector<double> values, bool integer) {
-  return fromValues(std::move(name), 1, integer, std::move(values));
+Column Column::scalars(std::string name, std::vector<double> values) {
+  return fromValues(std::move(name), 1, ColumnValues(std::move(values)));
 }
 
 Column Column::vectors(std::string name, std::vector<Vec3> values) {
   auto owner = std::make_shared<const std::vector<Vec3>>(std::move(values));
-  const double* data = owner->empty() ? nullptr : owner->front().data();
-  const std::size_t count = 3 * owner->size();
-  return Column(std::move(name), 3, false, std::move(owner), data, count);
+  auto buffer = std::make_shared<Buffer>();
+  buffer->data = owner->empty() ? nullptr : owner->front().data();
+  buffer->count = 3 * owner->size();
+  buffer->owner = std::move(owner);
+  return Column(std::move(name), 3, std::move(buffer));
 }
 
 Column Column::renamed(std::string name) const {
@@ -44,11 +52,26 @@ Column Column::renamed(std::string name) const {
   return copy;
 }
 
+std::invalid_argument Column::wrongType(ColumnType wanted) const {
+  return std::invalid_argument("column '" + name_ + "' holds " + std::string(columnTypeName(type())) + " values, not " +
+                               std::string(columnTypeName(wanted)));
+}
+
+std::span<const double> Column::values() const {
+  const Buffer& buffer = *buffer_;
+  if (buffer.type == ColumnType::f64) return {static_cast<const double*>(buffer.data), buffer.count};
+  std::call_once(buffer.converted, [&] {
+    buffer.doubles.resize(buffer.count);
+    for (std::size_t i = 0; i < buffer.count; ++i) buffer.doubles[i] = loadColumnValue(buffer.type, buffer.data, i);
+  });
+  return buffer.doubles;
+}
+
 std::span<const Vec3> Column::vec3() const {
   if (width_ != 3)
     throw std::invalid_argument("column '" + name_ + "' has width " + std::to_string(width_) +
                                 ", not 3");
-  return {reinterpret_cast<const Vec3*>(data_), rows()};
+  return {reinterpret_cast<const Vec3*>(values().data()), rows()};
 }
 
 PointCloud::PointCloud() : positions_(std::make_shared<const std::vector<Vec3>>()) {}
@@ -134,7 +157,7 @@ Digest digestValue(const PointCloud& cloud) {
   hasher.text("PointCloud").u64(cloud.size()).array(cloud.positions());
   for (const auto& column : cloud.columns()) {
     hasher.text(column.name()).u64(static_cast<std::uint64_t>(column.width()))
-        .u64(column.integer() ? 1 : 0).array(column.values());
+        .u64(static_cast<std::uint64_t>(column.type())).bytes(column.data(), column.byteSize());
   }
   return hasher.finish();
 }
@@ -145,8 +168,19 @@ void serializeValue(const PointCloud& cloud, ByteWriter& out) {
   for (const auto& column : cloud.columns()) {
     out.text(column.name());
     out.put<std::int32_t>(column.width());
-    out.put<std::uint8_t>(column.integer() ? 1 : 0);
-    out.array(column.values());
+    out.put<std::uint8_t>(static_cast<std::uint8_t>(column.type()));
+    out.put<std::uint64_t>(column.byteSize() / columnTypeSize(column.type()));
+    out.append(column.data(), column.byteSize());
+  }
+}
+
+static ColumnValues readColumnValues(ByteReader& in, std::uint8_t typeCode) {
+  switch (typeCode) {
+    case static_cast<std::uint8_t>(ColumnType::u8): return ColumnValues(in.array<std::uint8_t>());
+    case static_cast<std::uint8_t>(ColumnType::i32): return ColumnValues(in.array<std::int32_t>());
+    case static_cast<std::uint8_t>(ColumnType::f32): return ColumnValues(in.array<float>());
+    case static_cast<std::uint8_t>(ColumnType::f64): return ColumnValues(in.array<double>());
+    default: throw CorruptData("unknown column type code " + std::to_string(typeCode));
   }
 }
 
@@ -157,11 +191,10 @@ std::shared_ptr<const void> deserializeValue(TypeTag<PointCloud>, ByteReader& in
   for (std::uint64_t c = 0; c < columnCount; ++c) {
     std::string name = in.text();
     const auto width = in.get<std::int32_t>();
-    const bool integer = in.get<std::uint8_t>() != 0;
-    auto values = in.array<double>();
+    ColumnValues values = readColumnValues(in, in.get<std::uint8_t>());
     if (width < 1 || values.size() != positions->size() * static_cast<std::size_t>(width))
       throw CorruptData("column '" + name + "' does not match the point count");
-    columns.push_back(Column::fromValues(std::move(name), width, integer, std::move(values)));
+    columns.push_back(Column::fromValues(std::move(name), width, std::move(values)));
   }
   return std::make_shared<const PointCloud>(std::move(positions), std::move(columns));
 }
@@ -216,7 +249,7 @@ CompareReport compareValues(const PointCloud& expected, const PointCloud& actual
 
 std::size_t byteSizeOf(const PointCloud& cloud) {
   std::size_t bytes = cloud.size() * sizeof(Vec3);
-  for (const auto& column : cloud.columns()) bytes += column.values().size_bytes();
+  for (const auto& column : cloud.columns()) bytes += column.byteSize();
   return bytes;
 }
 

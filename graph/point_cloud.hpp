@@ -3,45 +3,73 @@
 // the positions or the other columns.
 #pragma once
 #include <memory>
+#include <mutex>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "pcflow/geometry/column_values.hpp"
 #include "pcflow/geometry/types.hpp"
 #include "pcflow/graph/type_info.hpp"
 
 namespace pcflow {
 
-// One per-point attribute: `width` doubles per point, point-major. Column
-// names are documented in docs/attributes.md.
+// One per-point attribute: `width` values per point, point-major, of one
+// type (u8, i32, f32, f64: geometry/column_values.hpp). Column names are
+// documented in docs/attributes.md.
 class Column {
  public:
-  static Column scalars(std::string name, std::vector<double> values, bool integer = false);
-  static Column vectors(std::string name, std::vector<Vec3> values);
-  static Column fromValues(std::string name, int width, bool integer, std::vector<double> values);
+  static Column scalars(std::string name, std::vector<double> values);  // f64, width 1
+  static Column vectors(std::string name, std::vector<Vec3> values);    // f64, width 3
+  template <class T>
+    requires kColumnScalar<T>
+  static Column typed(std::string name, int width, std::vector<T> values) {
+    return fromValues(std::move(name), width, ColumnValues(std::move(values)));
+  }
+  static Column fromValues(std::string name, int width, ColumnValues values);
   // Shares another column's buffer under a new name.
   Column renamed(std::string name) const;
 
   const std::string& name() const { return name_; }
   int width() const { return width_; }
-  bool integer() const { return integer_; }
-  std::size_t rows() const { return width_ ? count_ / static_cast<std::size_t>(width_) : 0; }
-  std::span<const double> values() const { return {data_, count_}; }
+  ColumnType type() const { return buffer_->type; }
+  bool integer() const { return isIntegerColumn(type()); }
+  std::size_t rows() const { return width_ ? buffer_->count / static_cast<std::size_t>(width_) : 0; }
+  std::size_t byteSize() const { return buffer_->count * columnTypeSize(type()); }
+  const void* data() const { return buffer_->data; }
   double at(std::size_t row, int component = 0) const {
-    return data_[row * static_cast<std::size_t>(width_) + static_cast<std::size_t>(component)];
+    return loadColumnValue(type(), buffer_->data, row * static_cast<std::size_t>(width_) + static_cast<std::size_t>(component));
   }
+  // The values in their own type; std::invalid_argument for another type.
+  template <class T>
+    requires kColumnScalar<T>
+  std::span<const T> as() const {
+    if (type() != columnTypeOf<T>()) throw wrongType(columnTypeOf<T>());
+    return {static_cast<const T*>(buffer_->data), buffer_->count};
+  }
+  // The values as doubles: an f64 column's own buffer; for other types a
+  // conversion made on first use and kept with the buffer (so the span lives
+  // as long as any column sharing it).
+  std::span<const double> values() const;
   std::span<const Vec3> vec3() const;  // width must be 3
+  ColumnView view() const { return {name_, width_, type(), buffer_->data, rows()}; }
 
  private:
-  Column(std::string name, int width, bool integer, std::shared_ptr<const void> owner,
-         const double* data, std::size_t count);
+  struct Buffer {
+    ColumnType type = ColumnType::f64;
+    std::shared_ptr<const void> owner;
+    const void* data = nullptr;
+    std::size_t count = 0;
+    mutable std::once_flag converted;
+    mutable std::vector<double> doubles;  // values() of a non-f64 buffer
+  };
+  Column(std::string name, int width, std::shared_ptr<const Buffer> buffer);
+  std::invalid_argument wrongType(ColumnType wanted) const;
   std::string name_;
   int width_ = 1;
-  bool integer_ = false;
-  std::shared_ptr<const void> owner_;
-  const double* data_ = nullptr;
-  std::size_t count_ = 0;
+  std::shared_ptr<const Buffer> buffer_;
 };
 
 class PointCloud {

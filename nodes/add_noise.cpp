@@ -45,8 +45,9 @@ static void runAddNoise(NodeContext& context) {
   const std::span<const Vec3> normals = perturbsNormals ? cloud.vectors("normal") : std::span<const Vec3>();
   NoiseResult noisy = addNoise(cloud.positions(), normals, options, context.progress(cloud.size()));
 
-  std::vector<double> outlier(noisy.isOutlier.begin(), noisy.isOutlier.end());
-  PointCloud result = cloud.withPositions(std::move(noisy.positions)).with(Column::scalars("outlier", std::move(outlier), true));
+  std::vector<std::uint8_t> outlier(noisy.isOutlier.begin(), noisy.isOutlier.end());
+  PointCloud result =
+      cloud.withPositions(std::move(noisy.positions)).with(Column::typed("outlier", 1, std::move(outlier)));
   if (perturbsNormals) result = result.with(Column::vectors("normal", std::move(noisy.normals)));
   context.set("points", std::move(result));
 }

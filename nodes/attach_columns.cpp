@@ -46,7 +46,7 @@ static void runAttachColumns(NodeContext& context) {
     if (column.values.size() != cloud.size() * static_cast<std::size_t>(column.width))
       throw std::runtime_error("'" + path + "' has " + std::to_string(column.values.size() / static_cast<std::size_t>(column.width)) +
                                " rows; the cloud has " + std::to_string(cloud.size()) + " points");
-    result = result.with(Column::fromValues(column.name, column.width, column.integer, std::move(column.values)));
+    result = result.with(Column::fromValues(column.name, column.width, std::move(column.values)));
   }
   context.set("points", std::move(result));
 }

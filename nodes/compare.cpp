@@ -25,9 +25,9 @@ std::vector<std::uint8_t> undefinedMask(const PointCloud& estimate, const std::s
                                                             : "curvature_status";
   std::vector<std::uint8_t> mask;
   if (!estimate.has(statusColumn)) return mask;
-  const auto status = estimate.scalars(statusColumn);
-  mask.resize(status.size());
-  for (std::size_t i = 0; i < status.size(); ++i) mask[i] = status[i] == 2;
+  const Column& status = estimate.column(statusColumn);
+  mask.resize(status.rows());
+  for (std::size_t i = 0; i < status.rows(); ++i) mask[i] = status.at(i) == 2;
   return mask;
 }
 

@@ -5,6 +5,7 @@
 #include "pcflow/geometry/kd_tree.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/fit_columns.hpp"
 #include "pcflow/nodes/lengths.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
@@ -13,12 +14,6 @@ namespace pcflow::nodes {
 static std::vector<std::string> methodChoices() {
   std::vector<std::string> names;
   for (auto name : curvatureMethodNames()) names.emplace_back(name);
-  return names;
-}
-
-static std::vector<std::string> kernelChoices() {
-  std::vector<std::string> names{"default"};
-  for (auto name : kernelNames) names.emplace_back(name);
   return names;
 }
 
@@ -61,7 +56,7 @@ static NodeSpec curvatureEstimatorSpec() {
           "AvgHexagram: corrected normal current on two averaged triangles (eq. 51-54); auto: the degree-4 jet "
           "where it fits 30 or more neighbors to 1e-3 of the radius (clean data), else the corrected normal "
           "current of four turned hexagrams (see docs/curvature.md)"))
-      .param(Param::choice("kernel", kernelChoices()).def("default").doc(
+      .param(Param::choice("kernel", kernelChoices({"default"})).def("default").doc(
           "weight Ω(d / radius); default: the survey's experiments (Table 2): constant for Jet and AvgHexagram, bump "
           "for Varifolds, biweight otherwise"))
       .param(Param::length("radius").def("auto").above(0).allowAuto("each neighborhood's farthest neighbor").doc(
@@ -98,22 +93,15 @@ static void runCurvatureEstimator(NodeContext& context) {
   const std::span<const Vec3> normals = cloud.has("normal") ? cloud.vectors("normal") : std::span<const Vec3>();
   CurvatureEstimates e = estimateCurvature(cloud.positions(), normals, neighbors, options, context.progress(cloud.size()));
 
-  std::vector<double> status(e.status.size());
-  std::size_t undefined = 0;
-  for (std::size_t i = 0; i < status.size(); ++i) {
-    status[i] = static_cast<double>(e.status[i]);
-    undefined += e.status[i] == FitStatus::undefined;
-  }
-  if (undefined)
-    context.warn(std::to_string(undefined) + " of " + std::to_string(cloud.size()) +
-                 " estimates are undefined (too few or degenerate neighbors): NaN");
+  Column status = fitStatusColumn(context, "curvature_status", e.status, "estimates",
+                                  "too few or degenerate neighbors; their values are NaN");
   PointCloud result = cloud.with(Column::scalars("kmin", std::move(e.kmin)))
                           .with(Column::scalars("kmax", std::move(e.kmax)))
                           .with(Column::scalars("mean_curvature", std::move(e.meanCurvature)))
                           .with(Column::scalars("gauss_curvature", std::move(e.gaussCurvature)))
                           .with(Column::vectors("dmin", std::move(e.dmin)))
                           .with(Column::vectors("dmax", std::move(e.dmax)))
-                          .with(Column::scalars("curvature_status", std::move(status), true))
+                          .with(std::move(status))
                           .with(Column::vectors("normal", std::move(e.normal)));
   context.set("points", std::move(result));
 }

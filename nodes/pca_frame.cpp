@@ -5,16 +5,11 @@
 #include "pcflow/graph/frames.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/fit_columns.hpp"
 #include "pcflow/nodes/lengths.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
 namespace pcflow::nodes {
-
-static std::vector<std::string> kernelChoices() {
-  std::vector<std::string> names;
-  for (auto name : kernelNames) names.emplace_back(name);
-  return names;
-}
 
 static NodeSpec pcaFrameSpec() {
   return NodeSpec("PCAFrame", "Weighted PCA of each neighborhood: normal, tangents, eigenvalues (survey eq. 25-28)")
@@ -46,17 +41,11 @@ static void runPcaFrame(NodeContext& context) {
   if (context.length("radius").unit != LengthUnit::automatic) options.radius = resolveLength(context, "radius", cloud);
   PcaFrames fitted = pcaFrames(cloud.positions(), neighbors, options, context.progress(cloud.size()));
 
-  std::vector<double> status(fitted.size());
-  std::size_t undefined = 0;
-  for (std::size_t i = 0; i < fitted.size(); ++i) {
-    status[i] = static_cast<double>(fitted.status[i]);
-    undefined += fitted.status[i] == FitStatus::undefined;
-  }
-  if (undefined) context.warn(std::to_string(undefined) + " of " + std::to_string(fitted.size()) +
-                              " frames are undefined (too few or collinear neighbors); their normal is zero");
+  Column status = fitStatusColumn(context, "frame_status", fitted.status, "frames",
+                                  "too few or collinear neighbors; their normal is zero");
   context.set("points", cloud.with(Column::vectors("normal", fitted.normal))
                             .with(Column::scalars("surface_variation", std::move(fitted.surfaceVariation)))
-                            .with(Column::scalars("frame_status", std::move(status), true)));
+                            .with(std::move(status)));
   Frames frames;
   frames.centroid = std::move(fitted.centroid);
   frames.normal = std::move(fitted.normal);

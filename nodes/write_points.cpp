@@ -34,7 +34,7 @@ static void runWritePoints(NodeContext& context) {
     context.warn("XYZ keeps positions and normals only; the other columns are not written");
   context.throwIfCancelled();
   createOutputFolder(path);
-  writePoints(toPointTable(cloud), path, pointFormat);
+  writePoints(toPointsView(cloud), path, pointFormat);
   context.wrote(path);
 }
 

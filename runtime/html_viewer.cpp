@@ -270,8 +270,11 @@ std::vector<std::size_t> strideSample(std::size_t count, std::size_t keep) {
 
 ViewerLayer viewerLayer(std::string name, const PointTable& table) {
   ViewerLayer layer{.name = std::move(name), .positions = table.positions};
-  for (const auto& column : table.columns)
-    layer.columns.push_back({.name = column.name, .width = column.width, .values = column.values});
+  for (const auto& column : table.columns) {
+    std::vector<double> values(column.values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = column.values.at(i);
+    layer.columns.push_back({.name = column.name, .width = column.width, .values = std::move(values)});
+  }
   return layer;
 }
 

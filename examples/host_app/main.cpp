@@ -91,13 +91,13 @@ constexpr double kSpacing = 0.1;
 // column holding each point's index so the checks can match points by it.
 PointCloud planeGrid() {
   std::vector<Vec3> positions;
-  std::vector<double> origin;
+  std::vector<std::int32_t> origin;
   for (int row = 0; row < kGridSide; ++row)
     for (int col = 0; col < kGridSide; ++col) {
-      origin.push_back(static_cast<double>(positions.size()));
+      origin.push_back(static_cast<std::int32_t>(positions.size()));
       positions.emplace_back(1.0 + kSpacing * col, -1.0 + kSpacing * row, 0.0);
     }
-  return PointCloud(std::move(positions)).with(pcflow::Column::scalars("origin", std::move(origin), true));
+  return PointCloud(std::move(positions)).with(pcflow::Column::typed("origin", 1, std::move(origin)));
 }
 
 // ---- checks
@@ -129,9 +129,9 @@ void checkResult(const PointCloud& input, const PointCloud& output, Checks& chec
   checks.expect(output.size() == input.size(), "output has " + std::to_string(output.size()) + " points");
 
   // Matched by the `origin` column: Scale, KNN and PCAFrame keep the order.
-  const auto origin = output.scalars("origin");
+  const auto origin = output.column("origin").as<std::int32_t>();
   bool sameOrder = true;
-  for (std::size_t i = 0; i < output.size(); ++i) sameOrder &= origin[i] == static_cast<double>(i);
+  for (std::size_t i = 0; i < output.size(); ++i) sameOrder &= origin[i] == static_cast<std::int32_t>(i);
   checks.expect(sameOrder, "origin column passed through Scale and PCAFrame in order");
 
   // Positions: this repeats Scale's one multiplication per coordinate, so the
@@ -154,8 +154,8 @@ void checkResult(const PointCloud& input, const PointCloud& output, Checks& chec
   checks.expect(worstNormal <= 1e-9, "normals are ±z within 1e-9 (worst " + number(worstNormal) + ")");
 
   // 8 neighbors (the point included) on a grid are never collinear.
-  const auto status = output.scalars("frame_status");
-  checks.expect(std::all_of(status.begin(), status.end(), [](double s) { return s == 0; }),
+  const auto status = output.column("frame_status").as<std::uint8_t>();
+  checks.expect(std::all_of(status.begin(), status.end(), [](std::uint8_t s) { return s == 0; }),
                 "every frame is stable (frame_status 0)");
 }
 

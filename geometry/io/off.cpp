@@ -47,7 +47,7 @@ std::vector<std::string> offFieldNames(const OffVariant& variant, std::size_t co
 
 ColumnLayout namedLayout(const std::vector<std::string>& names, const std::string& file) {
   std::vector<FieldSpec> fields;
-  for (const std::string& name : names) fields.push_back({name, 1, false, false});
+  for (const std::string& name : names) fields.push_back({name, 1, ColumnType::f64, false});
   return layoutColumns(fields, true, file, 0);
 }
 
@@ -170,14 +170,14 @@ PointTable readObjVertices(const std::filesystem::path& file, const ReadOptions&
   }
   const std::size_t vertexCount = table.positions.size();
   if (coloredVertices == vertexCount && vertexCount > 0) {
-    table.columns.push_back({"color", 3, false, std::move(colors)});
+    table.columns.push_back({"color", 3, ColumnValues(std::move(colors))});
   } else if (coloredVertices > 0) {
     table.warnings.push_back("dropped the vertex colours: only " + std::to_string(coloredVertices) +
                              " of " + std::to_string(vertexCount) + " vertices have them");
   }
   const std::size_t normalCount = normals.size() / 3;
   if (normalCount == vertexCount && vertexCount > 0) {
-    table.columns.push_back({"normal", 3, false, std::move(normals)});
+    table.columns.push_back({"normal", 3, ColumnValues(std::move(normals))});
   } else if (normalCount > 0) {
     // Faces pair v and vn indices (f v//vn); without that pairing a vn list
     // of another length says nothing about which vertex a normal belongs to.

@@ -164,7 +164,7 @@ ColumnLayout pcdLayout(const PcdHeader& header, const std::string& file) {
     // `_` marks padding. `rgb`/`rgba` need no special case: they stay one
     // scalar column holding the packed value as stored (a float whose bytes
     // are b, g, r, a, or a uint), which a colour node can unpack.
-    fields.push_back({field.name, field.count, isIntegerType(field.type), field.name == "_"});
+    fields.push_back({field.name, field.count, columnTypeFor(field.type), field.name == "_"});
   }
   return layoutColumns(fields, true, file, header.fieldsLine);
 }

@@ -164,7 +164,7 @@ ColumnLayout vertexLayout(const PlyElement& vertex, const std::string& file,
                           std::vector<std::string>* warnings) {
   std::vector<FieldSpec> fields;
   for (const PlyProperty& property : vertex.properties) {
-    fields.push_back({property.name, 1, isIntegerType(property.type), property.isList});
+    fields.push_back({property.name, 1, columnTypeFor(property.type), property.isList});
     if (property.isList && warnings)
       warnings->push_back("skipped the list property '" + property.name +
                           "' of the vertex element");
@@ -332,49 +332,46 @@ struct OutProperty {
   std::string name;
   int column = -1;  // -1: positions
   int component = 0;
-  bool integer = false;
+  ColumnType type = ColumnType::f64;
 };
 
-std::vector<OutProperty> outProperties(const PointTable& table, const std::string& outputName) {
-  const std::size_t pointCount = table.positions.size();
-  std::vector<OutProperty> properties{{"x", -1, 0, false}, {"y", -1, 1, false}, {"z", -1, 2, false}};
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    const ColumnData& column = table.columns[c];
-    if (column.width < 1 ||
-        column.values.size() != pointCount * static_cast<std::size_t>(column.width))
-      throw FormatError(outputName, "column '" + column.name + "' has " +
-                                        std::to_string(column.values.size()) + " values for " +
-                                        std::to_string(pointCount) + " points of width " +
-                                        std::to_string(column.width));
-    if (column.name.empty() ||
-        std::any_of(column.name.begin(), column.name.end(),
-                    [](unsigned char ch) { return ch <= ' ' || ch == 127; }))
-      throw FormatError(outputName, "column name '" + column.name +
-                                        "' cannot be a PLY property name (empty or has blanks)");
+// The PLY scalar type that stores a column type as it is.
+const char* plyTypeName(ColumnType type) {
+  switch (type) {
+    case ColumnType::u8: return "uchar";
+    case ColumnType::i32: return "int";
+    case ColumnType::f32: return "float";
+    case ColumnType::f64: break;
+  }
+  return "double";
+}
+
+std::vector<OutProperty> outProperties(const PointsView& points, const std::string& outputName) {
+  const std::size_t pointCount = points.positions.size();
+  std::vector<OutProperty> properties{{"x", -1, 0}, {"y", -1, 1}, {"z", -1, 2}};
+  for (std::size_t c = 0; c < points.columns.size(); ++c) {
+    const ColumnView& column = points.columns[c];
+    const std::string name(column.name);
+    if (column.width < 1 || column.rows != pointCount)
+      throw FormatError(outputName, "column '" + name + "' has " + std::to_string(column.rows) + " rows for " +
+                                        std::to_string(pointCount) + " points");
+    if (name.empty() ||
+        std::any_of(name.begin(), name.end(), [](unsigned char ch) { return ch <= ' ' || ch == 127; }))
+      throw FormatError(outputName, "column name '" + name + "' cannot be a PLY property name (empty or has blanks)");
     std::vector<std::string> names;
-    if (column.width == 3 && column.name == "normal") {
+    if (column.width == 3 && name == "normal") {
       names = {"nx", "ny", "nz"};
-    } else if (column.width == 3 && column.name == "color") {
+    } else if (column.width == 3 && name == "color") {
       names = {"red", "green", "blue"};
     } else if (column.width == 3) {
-      names = {column.name + "_x", column.name + "_y", column.name + "_z"};
+      names = {name + "_x", name + "_y", name + "_z"};
     } else if (column.width == 1) {
-      names = {column.name};
+      names = {name};
     } else {
-      for (int k = 0; k < column.width; ++k) names.push_back(column.name + "_" + std::to_string(k));
+      for (int k = 0; k < column.width; ++k) names.push_back(name + "_" + std::to_string(k));
     }
     for (std::size_t k = 0; k < names.size(); ++k)
-      properties.push_back({names[k], static_cast<int>(c), static_cast<int>(k), column.integer});
-    if (column.integer) {
-      for (std::size_t i = 0; i < column.values.size(); ++i) {
-        const double value = column.values[i];
-        if (!(value >= INT32_MIN && value <= INT32_MAX && value == std::floor(value)))
-          throw FormatError(outputName, "integer column '" + column.name + "' holds " +
-                                            std::to_string(value) + " at point " +
-                                            std::to_string(i / names.size()) +
-                                            ", which is not a 32-bit integer");
-      }
-    }
+      properties.push_back({names[k], static_cast<int>(c), static_cast<int>(k), column.type});
   }
   for (std::size_t a = 0; a < properties.size(); ++a)
     for (std::size_t b = a + 1; b < properties.size(); ++b)
@@ -422,42 +419,38 @@ std::vector<std::string> probePlyColumns(const std::filesystem::path& file) {
   return vertexLayout(vertexElement(header, file.string()), file.string(), nullptr).names();
 }
 
-void writePly(const PointTable& table, std::ostream& out, PlyEncoding encoding,
+void writePly(const PointsView& points, std::ostream& out, PlyEncoding encoding,
               const std::string& outputName) {
-  const std::vector<OutProperty> properties = outProperties(table, outputName);
-  const std::size_t pointCount = table.positions.size();
+  const std::vector<OutProperty> properties = outProperties(points, outputName);
+  const std::size_t pointCount = points.positions.size();
   std::string buffer = "ply\nformat ";
   buffer += encoding == PlyEncoding::ascii ? "ascii" : "binary_little_endian";
   buffer += " 1.0\ncomment written by pcflow\nelement vertex " + std::to_string(pointCount) + "\n";
   for (const OutProperty& property : properties)
-    buffer += std::string("property ") + (property.integer ? "int " : "double ") + property.name + "\n";
+    buffer += std::string("property ") + plyTypeName(property.type) + " " + property.name + "\n";
   buffer += "end_header\n";
 
-  auto valueAt = [&](const OutProperty& property, std::size_t i) {
-    if (property.column < 0) return table.positions[i][property.component];
-    const ColumnData& column = table.columns[static_cast<std::size_t>(property.column)];
-    return column.values[i * static_cast<std::size_t>(column.width) +
-                         static_cast<std::size_t>(property.component)];
-  };
   constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
   for (std::size_t i = 0; i < pointCount; ++i) {
     for (std::size_t p = 0; p < properties.size(); ++p) {
       const OutProperty& property = properties[p];
-      const double value = valueAt(property, i);
+      if (encoding == PlyEncoding::ascii && p > 0) buffer += ' ';
+      if (property.column < 0) {
+        const double value = points.positions[i][property.component];
+        encoding == PlyEncoding::ascii ? appendDecimal(buffer, value) : appendLittleEndian(buffer, value);
+        continue;
+      }
+      const ColumnView& column = points.columns[static_cast<std::size_t>(property.column)];
+      const std::size_t at = i * static_cast<std::size_t>(column.width) + static_cast<std::size_t>(property.component);
       if (encoding == PlyEncoding::ascii) {
-        if (p > 0) buffer += ' ';
-        if (property.integer) {
-          std::array<char, 16> digits;
-          const auto result =
-              std::to_chars(digits.data(), digits.data() + digits.size(), static_cast<std::int32_t>(value));
-          buffer.append(digits.data(), result.ptr);
-        } else {
-          appendDecimal(buffer, value);
-        }
-      } else if (property.integer) {
-        appendLittleEndian(buffer, static_cast<std::int32_t>(value));
-      } else {
-        appendLittleEndian(buffer, value);
+        appendColumnValue(buffer, column, i, property.component);
+        continue;
+      }
+      switch (column.type) {
+        case ColumnType::u8: appendLittleEndian(buffer, static_cast<const std::uint8_t*>(column.data)[at]); break;
+        case ColumnType::i32: appendLittleEndian(buffer, static_cast<const std::int32_t*>(column.data)[at]); break;
+        case ColumnType::f32: appendLittleEndian(buffer, static_cast<const float*>(column.data)[at]); break;
+        case ColumnType::f64: appendLittleEndian(buffer, static_cast<const double*>(column.data)[at]); break;
       }
     }
     if (encoding == PlyEncoding::ascii) buffer += '\n';

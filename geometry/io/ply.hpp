@@ -27,14 +27,14 @@ std::vector<std::string> probePlyColumns(const std::filesystem::path& file);
 
 enum class PlyEncoding { binary_little_endian, ascii };
 
-// Writes `table` as one vertex element: x y z as double, then every column
+// Writes `points` as one vertex element: x y z as double, then every column
 // (normal -> nx ny nz, color -> red green blue, other width 3 -> NAME_x
-// NAME_y NAME_z, width 1 -> NAME, other widths -> NAME_0 .. NAME_{w-1});
-// integer columns as int, others as double. readPly gives the table back
-// exactly. Throws FormatError, calling the output `outputName`, for a table it
-// cannot represent (inconsistent column sizes, names with blanks or that
-// collide, an integer column value that is not an int32).
-void writePly(const PointTable& table, std::ostream& out,
+// NAME_y NAME_z, width 1 -> NAME, other widths -> NAME_0 .. NAME_{w-1}) in
+// its own type (u8 uchar, i32 int, f32 float, f64 double). readPly gives the
+// table back exactly, types included. Throws FormatError, calling the output
+// `outputName`, for points it cannot represent (inconsistent column sizes,
+// names with blanks or that collide).
+void writePly(const PointsView& points, std::ostream& out,
               PlyEncoding encoding = PlyEncoding::binary_little_endian,
               const std::string& outputName = "PLY output");
 

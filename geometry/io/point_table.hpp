@@ -4,18 +4,28 @@
 #include <string>
 #include <vector>
 
+#include "pcflow/geometry/column_values.hpp"
 #include "pcflow/geometry/types.hpp"
 
 namespace pcflow {
 
-// One per-point attribute: `width` doubles per point, point-major
-// (values[i * width + c]). `integer` marks counts, labels and indices, which
-// writers store as integers.
+// One per-point attribute: `width` values per point, point-major
+// (values[i * width + c]), in the type the file stores them in where that is
+// lossless (docs/formats.md).
 struct ColumnData {
   std::string name;
   int width = 1;
-  bool integer = false;
-  std::vector<double> values;
+  ColumnValues values;
+
+  ColumnType type() const { return values.type(); }
+  ColumnView view() const { return {name, width, values.type(), values.data(), width ? values.size() / static_cast<std::size_t>(width) : 0}; }
+};
+
+// What writers read: positions and columns, borrowed, so that writing a
+// PointCloud copies nothing.
+struct PointsView {
+  Positions positions;
+  std::vector<ColumnView> columns;
 };
 
 struct PointTable {
@@ -33,6 +43,12 @@ struct PointTable {
     if (faceOffsets.empty()) faceOffsets.push_back(0);
     faceIndices.insert(faceIndices.end(), corners.begin(), corners.end());
     faceOffsets.push_back(faceIndices.size());
+  }
+
+  PointsView view() const {
+    PointsView result{positions, {}};
+    for (const auto& column : columns) result.columns.push_back(column.view());
+    return result;
   }
 
   const ColumnData* find(const std::string& name) const {

@@ -181,8 +181,7 @@ void checkFiniteCoordinates(PointTable& table, const std::filesystem::path& file
     std::size_t out = 0;
     for (std::size_t i = 0; i < pointCount; ++i) {
       if (!keep[i]) continue;
-      std::copy_n(column.values.begin() + static_cast<std::ptrdiff_t>(i * width), width,
-                  column.values.begin() + static_cast<std::ptrdiff_t>(out * width));
+      for (std::size_t c = 0; c < width; ++c) column.values.move(i * width + c, out * width + c);
       ++out;
     }
     column.values.resize(kept * width);
@@ -302,13 +301,13 @@ ColumnLayout layoutColumns(const std::vector<FieldSpec>& fields, bool withPositi
     if (fields[f].skip || member[f].group == kPosition) continue;
     if (member[f].group == kUngrouped) {
       columnOfField[f] = layout.columns.size();
-      layout.columns.push_back({fields[f].name, fields[f].count, fields[f].integer, {}});
+      layout.columns.push_back({fields[f].name, fields[f].count, ColumnValues(fields[f].type)});
     } else if (columnOfGroup[member[f].group] == kUngrouped) {
       const Group& group = groups[member[f].group];
-      bool integer = true;
-      for (const std::size_t g : group.fields) integer = integer && fields[g].integer;
+      ColumnType type = fields[group.fields.front()].type;
+      for (const std::size_t g : group.fields) type = commonColumnType(type, fields[g].type);
       columnOfGroup[member[f].group] = layout.columns.size();
-      layout.columns.push_back({group.name, static_cast<int>(group.fields.size()), integer, {}});
+      layout.columns.push_back({group.name, static_cast<int>(group.fields.size()), ColumnValues(type)});
     }
   }
   for (std::size_t a = 0; a < layout.columns.size(); ++a)
@@ -346,15 +345,15 @@ void TableBuilder::grow(std::size_t minimum) {
   capacity_ = std::max(minimum, 2 * capacity_);
   table_.positions.resize(capacity_, Vec3::Zero());
   for (ColumnData& column : table_.columns)
-    column.values.resize(capacity_ * static_cast<std::size_t>(column.width), 0.0);
+    column.values.resize(capacity_ * static_cast<std::size_t>(column.width));
 }
 
 PointTable TableBuilder::take(std::size_t pointCount) {
   table_.positions.resize(pointCount, Vec3::Zero());
   table_.positions.shrink_to_fit();
   for (ColumnData& column : table_.columns) {
-    column.values.resize(pointCount * static_cast<std::size_t>(column.width), 0.0);
-    column.values.shrink_to_fit();
+    column.values.resize(pointCount * static_cast<std::size_t>(column.width));
+    column.values.shrinkToFit();
   }
   return std::move(table_);
 }
@@ -377,6 +376,22 @@ std::size_t scalarSize(ScalarType type) {
 
 bool isIntegerType(ScalarType type) {
   return type != ScalarType::float32 && type != ScalarType::float64;
+}
+
+ColumnType columnTypeFor(ScalarType type) {
+  switch (type) {
+    case ScalarType::uint8: return ColumnType::u8;
+    case ScalarType::int8:
+    case ScalarType::int16:
+    case ScalarType::uint16:
+    case ScalarType::int32: return ColumnType::i32;
+    case ScalarType::float32: return ColumnType::f32;
+    case ScalarType::uint32:
+    case ScalarType::int64:
+    case ScalarType::uint64:
+    case ScalarType::float64: break;
+  }
+  return ColumnType::f64;
 }
 
 namespace {

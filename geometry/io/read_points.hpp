@@ -54,7 +54,7 @@ void checkFiniteCoordinates(PointTable& table, const std::filesystem::path& file
 struct FieldSpec {
   std::string name;
   int count = 1;         // values per record (PCD COUNT); a column of that width
-  bool integer = false;  // stored as an integer type
+  ColumnType type = ColumnType::f64;  // the column type that holds its values losslessly
   bool skip = false;     // padding or list data: read past, not kept
 };
 
@@ -67,7 +67,7 @@ struct ColumnLayout {
     int column = kSkipped;  // index into `columns`, or kPositions, or kSkipped
     int component = 0;      // 0..width-1 (0..2 for positions)
   };
-  std::vector<ColumnData> columns;  // name, width and integer flag; values empty
+  std::vector<ColumnData> columns;  // name, width and type; values empty
   std::vector<Target> targets;      // one per flattened value of a record
   std::vector<std::string> names() const;
 };
@@ -77,7 +77,7 @@ struct ColumnLayout {
 //   nx ny nz -> "normal", red green blue -> "color",
 //   NAME_x NAME_y NAME_z -> NAME (width 3), NAME_0 .. NAME_k -> NAME (width k+1),
 //   anything else -> its own name, width = count.
-// A column is integer when all its fields are. Columns keep the order of
+// A grouped column takes the common type of its fields. Columns keep the order of
 // their first field. Errors (missing x/y/z, duplicate names) are FormatErrors
 // at `file`:`line`.
 ColumnLayout layoutColumns(const std::vector<FieldSpec>& fields, bool withPositions,
@@ -97,8 +97,7 @@ class TableBuilder {
       table_.positions[point][target.component] = x;
     } else if (target.column >= 0) {
       ColumnData& column = table_.columns[static_cast<std::size_t>(target.column)];
-      column.values[point * static_cast<std::size_t>(column.width) +
-                    static_cast<std::size_t>(target.component)] = x;
+      column.values.set(point * static_cast<std::size_t>(column.width) + static_cast<std::size_t>(target.component), x);
     }
   }
   std::size_t valueCount() const { return targets_.size(); }
@@ -116,6 +115,10 @@ class TableBuilder {
 enum class ScalarType { int8, uint8, int16, uint16, int32, uint32, int64, uint64, float32, float64 };
 std::size_t scalarSize(ScalarType type);
 bool isIntegerType(ScalarType type);
+// The column type that holds every value of a file's scalar type exactly:
+// uint8 -> u8; int8, int16, uint16, int32 -> i32; float32 -> f32; the others
+// (uint32, 64-bit integers, float64) -> f64.
+ColumnType columnTypeFor(ScalarType type);
 // The value at `bytes` (scalarSize(type) of them, any alignment), byte order
 // reversed first when `swapBytes`.
 double loadScalar(ScalarType type, const char* bytes, bool swapBytes);

@@ -63,8 +63,8 @@ std::vector<SceneCloud> readConf(const fs::path& file) {
     for (ColumnData& column : cloud.table.columns)
       if (column.name == "normal")
         for (std::size_t i = 0; i + 2 < column.values.size(); i += 3) {
-          const Vec3 n = scan.rotation * Vec3(column.values[i], column.values[i + 1], column.values[i + 2]);
-          std::copy(n.data(), n.data() + 3, column.values.begin() + static_cast<std::ptrdiff_t>(i));
+          const Vec3 n = scan.rotation * Vec3(column.values.at(i), column.values.at(i + 1), column.values.at(i + 2));
+          for (int c = 0; c < 3; ++c) column.values.set(i + static_cast<std::size_t>(c), n[c]);
         }
     clouds.push_back(std::move(cloud));
   }

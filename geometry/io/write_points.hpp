@@ -12,12 +12,18 @@ enum class PointFormat { ply, ply_ascii, xyz };
 
 // Writes through AtomicFile: on any failure (FormatError "cannot write
 // 'path': ...") the final name keeps whatever it held before.
-void writePoints(const PointTable& table, const std::filesystem::path& file,
+void writePoints(const PointsView& points, const std::filesystem::path& file,
                  PointFormat format = PointFormat::ply);
+inline void writePoints(const PointTable& table, const std::filesystem::path& file,
+                        PointFormat format = PointFormat::ply) {
+  writePoints(table.view(), file, format);
+}
 
 // Appends the shortest decimal form that reads back as exactly `value`
 // (std::to_chars; never more digits than max_digits10). "nan"/"inf" for
 // non-finite values, which the readers accept.
 void appendDecimal(std::string& out, double value);
+// One value of a column in its own type's shortest exact form.
+void appendColumnValue(std::string& out, const ColumnView& column, std::size_t row, int component);
 
 }  // namespace pcflow

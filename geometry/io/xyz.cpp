@@ -19,7 +19,7 @@ constexpr char kComment = '#';
 std::vector<FieldSpec> namedFields(const std::vector<std::string>& names) {
   std::vector<FieldSpec> fields;
   fields.reserve(names.size());
-  for (const std::string& name : names) fields.push_back({name, 1, false, false});
+  for (const std::string& name : names) fields.push_back({name, 1, ColumnType::f64, false});
   return fields;
 }
 
@@ -135,24 +135,25 @@ std::vector<std::string> probeXyzColumns(const std::filesystem::path& file,
   return names ? *names : std::vector<std::string>{};
 }
 
-void writeXyz(const PointTable& table, std::ostream& out, const std::string& outputName) {
-  const std::size_t pointCount = table.positions.size();
-  const ColumnData* normal = table.find("normal");
-  if (normal && normal->width != 3) normal = nullptr;
-  if (normal && normal->values.size() != 3 * pointCount)
-    throw FormatError(outputName, "column 'normal' has " + std::to_string(normal->values.size()) +
-                                      " values for " + std::to_string(pointCount) + " points");
+void writeXyz(const PointsView& points, std::ostream& out, const std::string& outputName) {
+  const std::size_t pointCount = points.positions.size();
+  const ColumnView* normal = nullptr;
+  for (const ColumnView& column : points.columns)
+    if (column.name == "normal" && column.width == 3) normal = &column;
+  if (normal && normal->rows != pointCount)
+    throw FormatError(outputName, "column 'normal' has " + std::to_string(normal->rows) + " rows for " +
+                                      std::to_string(pointCount) + " points");
   constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
   std::string buffer;
   for (std::size_t i = 0; i < pointCount; ++i) {
     for (int axis = 0; axis < 3; ++axis) {
       if (axis > 0) buffer += ' ';
-      appendDecimal(buffer, table.positions[i][axis]);
+      appendDecimal(buffer, points.positions[i][axis]);
     }
     if (normal) {
       for (std::size_t c = 0; c < 3; ++c) {
         buffer += ' ';
-        appendDecimal(buffer, normal->values[3 * i + c]);
+        appendColumnValue(buffer, *normal, i, static_cast<int>(c));
       }
     }
     buffer += '\n';

@@ -27,7 +27,7 @@ std::vector<std::string> probeXyzColumns(const std::filesystem::path& file,
 // x y z per row, plus nx ny nz when the table has a width-3 "normal" column;
 // other columns are not written (XYZ has no place for them). Shortest
 // round-trip decimal form, so readXyz gives the values back exactly.
-void writeXyz(const PointTable& table, std::ostream& out,
+void writeXyz(const PointsView& points, std::ostream& out,
               const std::string& outputName = "XYZ output");
 
 // A text file of rows aligned with some cloud's points (e.g. bunny100k.normals

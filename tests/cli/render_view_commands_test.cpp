@@ -22,7 +22,7 @@ void writeTorus(const std::filesystem::path& file) {
   }
   std::vector<double> height;
   for (const auto& p : table.positions) height.push_back(p.z());
-  table.columns.push_back({.name = "height", .width = 1, .integer = false, .values = height});
+  table.columns.push_back({.name = "height", .width = 1, .values = pcflow::ColumnValues(height)});
   pcflow::writePoints(table, file, pcflow::PointFormat::ply);
 }
 

@@ -21,7 +21,7 @@ namespace {
 PointCloud square() {
   PointCloud cloud({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)});
   return cloud.with(Column::vectors("normal", std::vector<Vec3>(4, Vec3(0, 0, 1))))
-      .with(Column::scalars("label", {0, 1, 2, 3}, /*integer*/ true))
+      .with(Column::typed("label", 1, std::vector<std::int32_t>{0, 1, 2, 3}))
       .with(Column::scalars("curvature", {0.5, 0.25, 0.125, 1.0}));
 }
 
@@ -89,8 +89,8 @@ TEST_CASE("PointCloud: columns with the wrong row count are rejected", "[graph]"
   CHECK_THROWS_AS(PointCloud(std::make_shared<const std::vector<Vec3>>(2, Vec3::Zero()),
                              {Column::scalars("x", {1, 2, 3})}),
                   std::invalid_argument);
-  CHECK_THROWS_WITH(Column::fromValues("c", 0, false, {}), Catch::Contains("width must be at least 1"));
-  CHECK_THROWS_WITH(Column::fromValues("c", 3, false, {1, 2}), Catch::Contains("not a multiple of its width"));
+  CHECK_THROWS_WITH(Column::fromValues("c", 0, ColumnValues()), Catch::Contains("width must be at least 1"));
+  CHECK_THROWS_WITH(Column::typed("c", 3, std::vector<double>{1, 2}), Catch::Contains("not a multiple of its width"));
 }
 
 TEST_CASE("PointCloud: a missing column's error lists the columns there are", "[graph]") {
@@ -115,7 +115,7 @@ TEST_CASE("PointCloud: serialize then deserialize gives an equal cloud", "[graph
     CHECK(back.columnNames() == cloud.columnNames());
     CHECK(back.size() == cloud.size());
     for (const auto& column : cloud.columns()) {
-      CHECK(back.column(column.name()).integer() == column.integer());
+      CHECK(back.column(column.name()).type() == column.type());
       CHECK(back.column(column.name()).width() == column.width());
     }
   }
@@ -140,7 +140,7 @@ TEST_CASE("PointCloud: the digest changes with any single value, name or column"
   CHECK(digestValue(base.withPositions(positions)) != reference);
 
   CHECK(digestValue(base.with(Column::scalars("curvature", {0.5, 0.25, 0.125, 1.0000001}))) != reference);
-  CHECK(digestValue(base.with(Column::scalars("label", {0, 1, 2, 3}, /*integer*/ false))) != reference);
+  CHECK(digestValue(base.with(Column::scalars("label", {0, 1, 2, 3}))) != reference);
   CHECK(digestValue(base.without("curvature").with(base.column("curvature").renamed("curvatures"))) != reference);
   CHECK(digestValue(base.without("curvature")) != reference);
   CHECK(digestValue(base.with(Column::scalars("zero", {0, 0, 0, 0}))) != reference);
@@ -157,7 +157,7 @@ TEST_CASE("PointCloud: the digest does not depend on the order columns were adde
   const PointCloud plain({Vec3(0, 0, 0), Vec3(1, 0, 0)});
   const Column a = Column::scalars("a", {1, 2});
   const Column b = Column::vectors("b", {Vec3(0, 0, 1), Vec3(0, 1, 0)});
-  const Column c = Column::scalars("c", {3, 4}, true);
+  const Column c = Column::typed("c", 1, std::vector<std::int32_t>{3, 4});
   const PointCloud abc = plain.with(a).with(b).with(c);
   const PointCloud cba = plain.with(c).with(b).with(a);
   CHECK(digestValue(abc) == digestValue(cba));
@@ -262,13 +262,13 @@ TEST_CASE("PointCloud compare: unit-vector columns by angle, sign-free when aske
 
 TEST_CASE("PointCloud compare: integer columns exactly, real columns within the relative tolerance", "[graph]") {
   const PointCloud expected = square();
-  const CompareReport label = compare(expected, expected.with(Column::scalars("label", {0, 1, 2, 4}, true)));
+  const CompareReport label = compare(expected, expected.with(Column::typed("label", 1, std::vector<std::int32_t>{0, 1, 2, 4})));
   REQUIRE_FALSE(label.equal);
   CHECK_THAT(allDifferences(label), Catch::Contains("column 'label': 1 of 4 differ by more than 0 (integers)") &&
                                         Catch::Contains("#3 (1)"));
   CompareTolerance loose;
   loose.relative = 0.5;  // never loosens an integer column
-  CHECK_FALSE(compare(expected, expected.with(Column::scalars("label", {0, 1, 2, 4}, true)), loose).equal);
+  CHECK_FALSE(compare(expected, expected.with(Column::typed("label", 1, std::vector<std::int32_t>{0, 1, 2, 4})), loose).equal);
 
   // 1 + 1e-12 is within the default relative 1e-9; 1 + 1e-6 is not
   CHECK(compare(expected, expected.with(Column::scalars("curvature", {0.5, 0.25, 0.125, 1 + 1e-12}))).equal);
@@ -279,7 +279,7 @@ TEST_CASE("PointCloud compare: integer columns exactly, real columns within the 
   CHECK_FALSE(compare(expected, withNan).equal);
   CHECK_FALSE(compare(withNan, expected).equal);
   // the integer flag itself
-  CHECK_FALSE(compare(expected, expected.with(Column::scalars("label", {0, 1, 2, 3}, false))).equal);
+  CHECK_FALSE(compare(expected, expected.with(Column::scalars("label", {0, 1, 2, 3}))).equal);
 }
 
 TEST_CASE("PointCloud compare: different sizes or column sets fail at once", "[graph]") {
@@ -294,9 +294,9 @@ TEST_CASE("PointCloud compare: different sizes or column sets fail at once", "[g
 
 TEST_CASE("PointCloud compare: points are matched by their origin column when both have one", "[graph]") {
   const PointCloud expected = PointCloud({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)})
-                                  .with(Column::scalars("origin", {10, 11, 12}, true));
+                                  .with(Column::typed("origin", 1, std::vector<std::int32_t>{10, 11, 12}));
   const PointCloud shuffled = PointCloud({Vec3(0, 1, 0), Vec3(0, 0, 0), Vec3(1, 0, 0)})
-                                  .with(Column::scalars("origin", {12, 10, 11}, true));
+                                  .with(Column::typed("origin", 1, std::vector<std::int32_t>{12, 10, 11}));
   CHECK(compare(expected, shuffled).equal);
   // without origin, order is identity: the same shuffle fails
   CHECK_FALSE(compare(expected.without("origin"), shuffled.without("origin")).equal);
@@ -317,10 +317,59 @@ TEST_CASE("PointCloud summary: counts, bounds, centroid and per-column statistic
   CHECK(score["min"][0] == 1.0);
   CHECK(score["max"][0] == 5.0);
   CHECK(score["mean"][0] == 3.0);
-  CHECK(summary["columns"]["label"]["integer"] == true);
+  CHECK(summary["columns"]["label"]["type"] == "i32");
   CHECK(summary["columns"]["normal"]["width"] == 3);
   // an empty cloud has no bounds, and the summary is still valid JSON
   const nlohmann::json empty = summarizeValue(PointCloud());
   CHECK(empty["points"] == 0);
   CHECK_FALSE(empty.contains("bbox_min"));
+}
+
+TEST_CASE("PointCloud: typed columns keep their type through serialize, digest, compare and byteSize", "[graph][columns]") {
+  const std::vector<Vec3> positions{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  const PointCloud cloud = PointCloud(positions)
+                               .with(Column::typed("status", 1, std::vector<std::uint8_t>{0, 1, 2}))
+                               .with(Column::typed("label", 1, std::vector<std::int32_t>{-7, 0, 2147483647}))
+                               .with(Column::typed("weight", 1, std::vector<float>{0.1f, 0.5f, 3e-39f}))
+                               .with(Column::scalars("h", {0.1, 0.2, 0.3}));
+  const PointCloud back = readBack(bytesOf(cloud));
+  CHECK(back.column("status").as<std::uint8_t>()[2] == 2);
+  CHECK(back.column("label").as<std::int32_t>()[0] == -7);
+  CHECK(back.column("weight").as<float>()[2] == 3e-39f);  // a subnormal float, bit for bit
+  CHECK(digestValue(back) == digestValue(cloud));
+  // one byte a status, four a label or float, eight a double; positions 24 a point
+  CHECK(byteSizeOf(cloud) == 3 * 24 + 3 * (1 + 4 + 4 + 8));
+  // equal values in another type are another value: digest and compare see it
+  const PointCloud widened = cloud.with(Column::typed("status", 1, std::vector<std::int32_t>{0, 1, 2}));
+  CHECK(digestValue(widened) != digestValue(cloud));
+  const CompareReport report = compare(cloud, widened);
+  CHECK_FALSE(report.equal);
+  CHECK_THAT(allDifferences(report), Catch::Contains("u8 expected") && Catch::Contains("i32 found"));
+  // a corrupt type code is CorruptData, not a crash
+  std::string bytes = bytesOf(PointCloud(positions).with(Column::typed("status", 1, std::vector<std::uint8_t>{0, 1, 2})));
+  const std::size_t typeCode = bytes.size() - 3 - 8 - 1;  // before the count and the three values
+  REQUIRE(static_cast<std::uint8_t>(bytes[typeCode]) == static_cast<std::uint8_t>(ColumnType::u8));
+  bytes[typeCode] = 9;
+  CHECK_THROWS_AS(readBack(bytes), CorruptData);
+}
+
+TEST_CASE("Column: values() of a non-double column converts once and lives with the buffer", "[graph][columns]") {
+  std::span<const double> doubles;
+  const double* first = nullptr;
+  {
+    const Column status = Column::typed("status", 1, std::vector<std::uint8_t>{0, 2, 1});
+    const Column shared = status.renamed("copy");
+    doubles = shared.values();
+    first = doubles.data();
+    CHECK(status.values().data() == first);  // converted once, shared by every column on the buffer
+    CHECK(std::vector<double>(doubles.begin(), doubles.end()) == std::vector<double>{0, 2, 1});
+    CHECK_THROWS_WITH(status.as<double>(), "column 'status' holds u8 values, not f64");
+    // an f64 column hands out its own buffer
+    const Column h = Column::scalars("h", {1, 2});
+    CHECK(h.values().data() == h.as<double>().data());
+  }
+  // float vectors read as Vec3 doubles, exactly
+  const Column normal = Column::typed("normal", 3, std::vector<float>{0, 0, 1, 0.6f, 0.8f, 0});
+  REQUIRE(normal.vec3().size() == 2);
+  CHECK(normal.vec3()[1] == Vec3(static_cast<double>(0.6f), static_cast<double>(0.8f), 0));
 }

@@ -31,8 +31,8 @@ TEST_CASE("Compare: RMSE of absolute values, unoriented angles, undefined counte
   // normal angles: 0 (flipped: unoriented), 90, 45, undefined  -> sqrt((0 + 8100 + 2025) / 3)
   const PointCloud estimate = base.with(Column::scalars("kmin", {-1, 3, 3, 100}))
                                   .with(Column::vectors("normal", {{0, 0, -1}, {1, 0, 0}, {0, 1, 1}, {0, 0, 1}}))
-                                  .with(Column::scalars("frame_status", {0, 0, 0, 2}, true))
-                                  .with(Column::scalars("curvature_status", {0, 0, 0, 2}, true));
+                                  .with(Column::typed("frame_status", 1, std::vector<std::uint8_t>{0, 0, 0, 2}))
+                                  .with(Column::typed("curvature_status", 1, std::vector<std::uint8_t>{0, 0, 0, 2}));
   const RunResult result = compare(estimate, truth);
   REQUIRE(result.ok());
   const Table& table = result.output("c").as<Table>();

@@ -299,7 +299,7 @@ TEST_CASE("viewerHtml: inconsistent input is an invalid_argument", "[viewer]") {
 TEST_CASE("viewerLayer: a point table's positions and columns", "[viewer]") {
   PointTable table;
   table.positions = {Vec3(1, 2, 3), Vec3(4, 5, 6)};
-  table.columns.push_back({.name = "normal", .width = 3, .integer = false, .values = {0, 0, 1, 0, 1, 0}});
+  table.columns.push_back({.name = "normal", .width = 3, .values = ColumnValues(std::vector<double>{0, 0, 1, 0, 1, 0})});
   const ViewerLayer layer = viewerLayer("a.ply", table);
   CHECK(layer.name == "a.ply");
   CHECK(layer.positions == table.positions);

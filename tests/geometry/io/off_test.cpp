@@ -54,15 +54,15 @@ TEST_CASE("readOff reads NOFF normals and COFF colours", "[io]") {
     CHECK(table.positions[1] == Vec3(4, 5, 6));
     REQUIRE(table.columns.size() == 1);
     CHECK(table.columns[0].name == "normal");
-    CHECK(table.columns[0].values == std::vector<double>{0, 0, 1, 0.6, 0.8, 0});
+    CHECK(table.columns[0].values.toDoubles() == std::vector<double>{0, 0, 1, 0.6, 0.8, 0});
   }
   SECTION("COFF with r g b a") {
     const PointTable table = readOffText(dir, "COFF\n2 1 0\n1 2 3 255 0 0 128\n4 5 6 0 255 0 255\n3 0 1 1\n");
     REQUIRE(table.columns.size() == 2);
     CHECK(table.columns[0].name == "color");
-    CHECK(table.columns[0].values == std::vector<double>{255, 0, 0, 0, 255, 0});
+    CHECK(table.columns[0].values.toDoubles() == std::vector<double>{255, 0, 0, 0, 255, 0});
     CHECK(table.columns[1].name == "alpha");
-    CHECK(table.columns[1].values == std::vector<double>{128, 255});
+    CHECK(table.columns[1].values.toDoubles() == std::vector<double>{128, 255});
   }
 }
 
@@ -98,7 +98,7 @@ TEST_CASE("readObjVertices reads v lines and pairs vn only when the counts match
     CHECK(table.positions[1] == Vec3(4, 5, 6));  // the w of "v x y z w" is not a coordinate
     REQUIRE(table.columns.size() == 1);
     CHECK(table.columns[0].name == "normal");
-    CHECK(table.columns[0].values == std::vector<double>{0, 0, 1, 0, 1, 0});
+    CHECK(table.columns[0].values.toDoubles() == std::vector<double>{0, 0, 1, 0, 1, 0});
     CHECK(table.warnings.empty());
   }
   SECTION("another number of vn: no normals, a warning") {
@@ -112,7 +112,7 @@ TEST_CASE("readObjVertices reads v lines and pairs vn only when the counts match
     const PointTable table = readObjText(dir, "v 1 2 3 0.5 0.25 1\nv 4 5 6 0 0 0\n");
     REQUIRE(table.columns.size() == 1);
     CHECK(table.columns[0].name == "color");
-    CHECK(table.columns[0].values == std::vector<double>{0.5, 0.25, 1, 0, 0, 0});
+    CHECK(table.columns[0].values.toDoubles() == std::vector<double>{0.5, 0.25, 1, 0, 0, 0});
   }
   SECTION("a v line with two values") {
     const FormatError error = formatErrorOf([&] { readObjText(dir, "v 1 2 3\nv 1 2\n"); });

@@ -153,12 +153,14 @@ void checkTestCloud(const PointTable& table) {
   const ColumnData& hist = table.columns[4];
   const ColumnData& stamp = table.columns[5];
   CHECK(normal.width == 3);
-  CHECK_FALSE(normal.integer);
-  CHECK(label.integer);
-  CHECK_FALSE(rgb.integer);  // TYPE F: its raw float value
-  CHECK(hist.width == 3);     // COUNT 3
-  CHECK(hist.integer);
-  CHECK(stamp.integer);
+  // Each in the narrowest column type that holds the file's type exactly.
+  CHECK(normal.type() == ColumnType::f32);
+  CHECK(intensity.type() == ColumnType::f64);
+  CHECK(label.type() == ColumnType::f64);  // U4: beyond i32
+  CHECK(rgb.type() == ColumnType::f32);    // TYPE F: its raw float value
+  CHECK(hist.width == 3);                  // COUNT 3
+  CHECK(hist.type() == ColumnType::i32);   // I2
+  CHECK(stamp.type() == ColumnType::f64);  // I8
   for (std::size_t i = 0; i < kPoints; ++i) {
     INFO("point " << i);
     const TestPoint p = testPoint(i);

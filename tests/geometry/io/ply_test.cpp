@@ -125,14 +125,21 @@ void checkBinaryPly(const PointTable& table) {
   for (std::size_t c = 0; c < names.size(); ++c) {
     CHECK(table.columns[c].name == names[c]);
     CHECK(table.columns[c].width == 1);
-    CHECK(table.columns[c].integer == (names[c] != "f32"));  // only f32 is a float type
+  }
+  // Each file type in the narrowest column type that holds it exactly:
+  // uchar -> u8; char, short, ushort, int -> i32; float -> f32; uint -> f64.
+  using enum ColumnType;
+  const std::vector<ColumnType> types{i32, u8, i32, i32, i32, f64, f32, i32, u8, i32, i32, i32, f64};
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    INFO("column " << names[c]);
+    CHECK(table.columns[c].type() == types[c]);
   }
   const std::vector<double> first{-5, 200, -30000, 60000, -2000000000, 4000000000.0, 0.25,
                                   -128, 255, -32768, 65535, -2147483648.0, 4294967295.0};
   const std::vector<double> second{1, 2, 3, 4, 5, 6, -0.5, 7, 8, 9, 10, 11, 12};
   for (std::size_t c = 0; c < names.size(); ++c) {
     INFO("column " << names[c]);
-    CHECK(table.columns[c].values == std::vector<double>{first[c], second[c]});
+    CHECK(table.columns[c].values.toDoubles() == std::vector<double>{first[c], second[c]});
   }
   REQUIRE(table.warnings.size() == 1);
   CHECK_THAT(table.warnings[0], Contains("vlist"));
@@ -186,11 +193,11 @@ TEST_CASE("readPly reads ascii PLY with list elements around the vertex element"
   REQUIRE(table.columns.size() == 2);
   const ColumnData& color = column(table, "color");  // red green blue -> color
   CHECK(color.width == 3);
-  CHECK(color.integer);
-  CHECK(color.values == std::vector<double>{255, 128, 0, 0, 0, 0, 1, 2, 3});
+  CHECK(color.type() == ColumnType::u8);
+  CHECK(color.values.toDoubles() == std::vector<double>{255, 128, 0, 0, 0, 0, 1, 2, 3});
   const ColumnData& confidence = column(table, "confidence");
-  CHECK_FALSE(confidence.integer);
-  CHECK(confidence.values == std::vector<double>{0.5, 0.25, 1});
+  CHECK(confidence.type() == ColumnType::f32);
+  CHECK(confidence.values.toDoubles() == std::vector<double>{0.5, 0.25, 1});
   REQUIRE(table.warnings.size() == 1);
   CHECK_THAT(table.warnings[0], Contains("list property 'vlist'"));
 }
@@ -210,11 +217,11 @@ TEST_CASE("readPly groups normals and NAME_x/_y/_z triplets into width-3 columns
   CHECK(table.positions[0] == Vec3(1, 2, 3));
   REQUIRE(table.columns.size() == 4);
   CHECK(table.columns[0].name == "normal");  // ordered by the first field of each column
-  CHECK(table.columns[0].values == std::vector<double>{0.5, 0.25, 0.125});
+  CHECK(table.columns[0].values.toDoubles() == std::vector<double>{0.5, 0.25, 0.125});
   CHECK(table.columns[1].name == "origin");
-  CHECK(table.columns[1].values == std::vector<double>{10, 20, 30});
+  CHECK(table.columns[1].values.toDoubles() == std::vector<double>{10, 20, 30});
   CHECK(table.columns[2].name == "label");
-  CHECK(table.columns[2].integer);
+  CHECK(table.columns[2].type() == ColumnType::i32);
   CHECK(table.columns[3].name == "lonely_x");  // no _y/_z partner: stays a scalar
   CHECK(table.columns[3].width == 1);
 }
@@ -265,14 +272,16 @@ PointTable roundTripTable() {
   // ascii writer must print enough digits for each to read back exactly.
   table.positions = {Vec3(0.1, 1.0 / 3.0, -1e-300), Vec3(1e300, 123456789.123456789, std::numbers::pi),
                      Vec3(5e-324, -0.0, 2.0 / 3.0), Vec3(-1.5, 1e-7, 6.02214076e23)};
-  table.columns.push_back({"normal", 3, false, {0, 0, 1, 1 / std::sqrt(2.0), 1 / std::sqrt(2.0), 0,
-                                                 -1, 0, 0, 0.6, 0.8, 0}});
-  table.columns.push_back({"color", 3, true, {255, 0, 12, 1, 2, 3, 4, 5, 6, 7, 8, 9}});
-  table.columns.push_back({"label", 1, true, {-2147483648.0, 2147483647.0, 0, -1}});
-  table.columns.push_back({"curvature", 1, false, {0.1, -0.2, 1e-12, 3}});
-  table.columns.push_back({"origin", 3, true, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}});
-  table.columns.push_back({"uv", 2, false, {0.5, 0.25, 1.0 / 7, 2.0 / 7, 0, 1, 1, 0}});
-  table.columns.push_back({"hist", 4, true, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16}});
+  table.columns.push_back({"normal", 3, ColumnValues(std::vector<double>{0, 0, 1, 1 / std::sqrt(2.0), 1 / std::sqrt(2.0), 0,
+                                                                       -1, 0, 0, 0.6, 0.8, 0})});
+  table.columns.push_back({"color", 3, ColumnValues(std::vector<std::uint8_t>{255, 0, 12, 1, 2, 3, 4, 5, 6, 7, 8, 9})});
+  table.columns.push_back({"label", 1, ColumnValues(std::vector<std::int32_t>{-2147483647 - 1, 2147483647, 0, -1})});
+  table.columns.push_back({"curvature", 1, ColumnValues(std::vector<double>{0.1, -0.2, 1e-12, 3})});
+  table.columns.push_back({"origin", 3, ColumnValues(std::vector<std::int32_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11})});
+  // f32 values with no short decimal form: the ascii writer prints a float's
+  // shortest form, which reads back as the same float.
+  table.columns.push_back({"uv", 2, ColumnValues(std::vector<float>{0.5f, 0.1f, 1.0f / 7, 2.0f / 7, 0, 1, 1, 3e-39f})});
+  table.columns.push_back({"hist", 4, ColumnValues(std::vector<std::int32_t>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16})});
   return table;
 }
 
@@ -287,7 +296,7 @@ void checkSameTable(const PointTable& actual, const PointTable& expected) {
     INFO("column " << expected.columns[c].name);
     CHECK(actual.columns[c].name == expected.columns[c].name);
     CHECK(actual.columns[c].width == expected.columns[c].width);
-    CHECK(actual.columns[c].integer == expected.columns[c].integer);
+    CHECK(actual.columns[c].type() == expected.columns[c].type());
     CHECK(actual.columns[c].values == expected.columns[c].values);
   }
 }
@@ -303,17 +312,17 @@ TEST_CASE("writePly then readPly gives the table back exactly", "[io]") {
     const auto file = dir / (ascii ? "ascii.ply" : "binary.ply");
     {
       std::ofstream out(file, std::ios::binary);
-      writePly(table, out, encoding);
+      writePly(table.view(), out, encoding);
     }
     const std::string text = pcflow::test::readFile(file);
     CHECK_THAT(text, Contains(ascii ? "format ascii 1.0\n" : "format binary_little_endian 1.0\n"));
     CHECK_THAT(text, Contains("comment written by pcflow\nelement vertex 4\n"
                               "property double x\nproperty double y\nproperty double z\n"
                               "property double nx\nproperty double ny\nproperty double nz\n"
-                              "property int red\nproperty int green\nproperty int blue\n"
+                              "property uchar red\nproperty uchar green\nproperty uchar blue\n"
                               "property int label\nproperty double curvature\n"
                               "property int origin_x\nproperty int origin_y\nproperty int origin_z\n"
-                              "property double uv_0\nproperty double uv_1\n"
+                              "property float uv_0\nproperty float uv_1\n"
                               "property int hist_0\n"));
     const PointTable back = readPly(file);
     checkSameTable(back, table);
@@ -326,20 +335,16 @@ TEST_CASE("writePly rejects tables it cannot represent", "[io]") {
   PointTable table;
   table.positions = {Vec3(0, 0, 0), Vec3(1, 1, 1)};
   SECTION("a column of the wrong size") {
-    table.columns.push_back({"w", 1, false, {1.0}});
-    CHECK_THAT(formatErrorOf([&] { writePly(table, out); }).what(), Contains("column 'w' has 1 values"));
-  }
-  SECTION("an integer column holding a fraction") {
-    table.columns.push_back({"label", 1, true, {1.0, 2.5}});
-    CHECK_THAT(formatErrorOf([&] { writePly(table, out); }).what(), Contains("not a 32-bit integer"));
+    table.columns.push_back({"w", 1, ColumnValues(std::vector<double>{1.0})});
+    CHECK_THAT(formatErrorOf([&] { writePly(table.view(), out); }).what(), Contains("column 'w' has 1 rows"));
   }
   SECTION("a column whose property would collide with another") {
-    table.columns.push_back({"x", 1, false, {1.0, 2.0}});
-    CHECK_THAT(formatErrorOf([&] { writePly(table, out); }).what(), Contains("property 'x'"));
+    table.columns.push_back({"x", 1, ColumnValues(std::vector<double>{1.0, 2.0})});
+    CHECK_THAT(formatErrorOf([&] { writePly(table.view(), out); }).what(), Contains("property 'x'"));
   }
   SECTION("a name with a blank") {
-    table.columns.push_back({"two words", 1, false, {1.0, 2.0}});
-    CHECK_THAT(formatErrorOf([&] { writePly(table, out); }).what(), Contains("'two words'"));
+    table.columns.push_back({"two words", 1, ColumnValues(std::vector<double>{1.0, 2.0})});
+    CHECK_THAT(formatErrorOf([&] { writePly(table.view(), out); }).what(), Contains("'two words'"));
   }
 }
 

@@ -234,7 +234,7 @@ TEST_CASE("non-finite coordinates are an error unless dropInvalid drops them", "
     CHECK(table.positions[1] == Vec3(2, 2, 2));
     CHECK(table.positions[2] == Vec3(4, 4, 4));
     REQUIRE(table.columns.size() == 1);
-    CHECK(table.columns[0].values == std::vector<double>{0, 0, 0, 2, 0, 0, 4, 0, 0});
+    CHECK(table.columns[0].values.toDoubles() == std::vector<double>{0, 0, 0, 2, 0, 0, 4, 0, 0});
     REQUIRE(table.warnings.size() == 1);
     CHECK(table.warnings[0] == "dropped 2 points with non-finite coordinates");
   }

@@ -18,8 +18,8 @@ namespace {
 PointTable sampleTable() {
   PointTable table;
   table.positions = {Vec3(0.1, 0.2, 0.3), Vec3(-1.0 / 3.0, 1e-9, 7e8)};
-  table.columns.push_back({"normal", 3, false, {0, 0, 1, 0.6, 0.8, 0}});
-  table.columns.push_back({"label", 1, true, {3, -4}});
+  table.columns.push_back({"normal", 3, ColumnValues(std::vector<double>{0, 0, 1, 0.6, 0.8, 0})});
+  table.columns.push_back({"label", 1, ColumnValues(std::vector<std::int32_t>{3, -4})});
   return table;
 }
 
@@ -41,9 +41,9 @@ TEST_CASE("writePoints writes each format so that readPoints gives it back", "[i
     REQUIRE(back.positions.size() == 2);
     CHECK(back.positions[1] == table.positions[1]);
     REQUIRE(back.columns.size() == c.columns);
-    CHECK(back.columns[0].values == table.columns[0].values);
+    CHECK(back.columns[0].values.toDoubles() == table.columns[0].values.toDoubles());
     if (c.columns == 2) {
-      CHECK(back.columns[1].integer);
+      CHECK(back.columns[1].type() == ColumnType::i32);
       CHECK(back.columns[1].values == table.columns[1].values);
     }
   }
@@ -55,7 +55,7 @@ TEST_CASE("a table the writer rejects leaves the older file and no temp file", "
   const auto file = dir / "out.ply";
   writeFile(file, "previous run");
   PointTable table = sampleTable();
-  table.columns[1].values.pop_back();  // one label short
+  table.columns[1].values.resize(1);  // one label short
   const FormatError error = formatErrorOf([&] { writePoints(table, file); });
   CHECK(error.file() == file.string());
   CHECK_THAT(error.what(), Contains("column 'label' has 1 values"));

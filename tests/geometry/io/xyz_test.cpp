@@ -52,8 +52,8 @@ TEST_CASE("readXyz reads 6 values per row as x y z nx ny nz", "[io]") {
   REQUIRE(table.columns.size() == 1);
   CHECK(table.columns[0].name == "normal");
   CHECK(table.columns[0].width == 3);
-  CHECK_FALSE(table.columns[0].integer);
-  CHECK(table.columns[0].values == std::vector<double>{0, 0, 1, 0.6, 0.8, 0});
+  CHECK(table.columns[0].type() == ColumnType::f64);
+  CHECK(table.columns[0].values.toDoubles() == std::vector<double>{0, 0, 1, 0.6, 0.8, 0});
 }
 
 TEST_CASE("readXyz reports a row whose value count differs from the first", "[io]") {
@@ -89,9 +89,9 @@ TEST_CASE("readXyz names the values of a row with options.columns", "[io]") {
     CHECK(table.positions[0] == Vec3(1, 2, 3));
     REQUIRE(table.columns.size() == 2);
     CHECK(table.columns[0].name == "intensity");
-    CHECK(table.columns[0].values == std::vector<double>{0.5, 0.25});
+    CHECK(table.columns[0].values.toDoubles() == std::vector<double>{0.5, 0.25});
     CHECK(table.columns[1].name == "normal");
-    CHECK(table.columns[1].values == std::vector<double>{0, 1, 0, 1, 0, 0});
+    CHECK(table.columns[1].values.toDoubles() == std::vector<double>{0, 1, 0, 1, 0, 0});
   }
   SECTION("x y z are required") {
     CHECK_THAT(formatErrorOf([&] {
@@ -133,14 +133,14 @@ TEST_CASE("writeXyz then readXyz gives positions and normals back exactly", "[io
   // Doubles with no short decimal form: exact only if every digit needed is written.
   PointTable table;
   table.positions = {Vec3(0.1, 1.0 / 3.0, -1e-300), Vec3(std::numbers::pi, 1e300, 5e-324)};
-  table.columns.push_back({"normal", 3, false, {1 / std::sqrt(3.0), 1 / std::sqrt(3.0),
-                                                 -1 / std::sqrt(3.0), 0, 0.6, 0.8}});
-  table.columns.push_back({"curvature", 1, false, {1, 2}});  // XYZ has no place for it
+  table.columns.push_back({"normal", 3, ColumnValues(std::vector<double>{1 / std::sqrt(3.0), 1 / std::sqrt(3.0),
+                                                                       -1 / std::sqrt(3.0), 0, 0.6, 0.8})});
+  table.columns.push_back({"curvature", 1, ColumnValues(std::vector<double>{1, 2})});  // XYZ has no place for it
   TempDir dir;
   const auto file = dir / "round.xyz";
   {
     std::ostringstream out;
-    writeXyz(table, out);
+    writeXyz(table.view(), out);
     writeFile(file, out.str());
   }
   const PointTable back = readXyz(file);
@@ -161,14 +161,14 @@ TEST_CASE("readColumnsText reads rows aligned with another file's points", "[io]
     REQUIRE(columns.size() == 1);
     CHECK(columns[0].name == "normal");
     CHECK(columns[0].width == 3);
-    CHECK(columns[0].values == std::vector<double>{0, 0, 1, 0.6, 0.8, 0});
+    CHECK(columns[0].values.toDoubles() == std::vector<double>{0, 0, 1, 0.6, 0.8, 0});
   }
   SECTION("x y z are plain columns here: there are no positions") {
     writeFile(file, "1 2 3 4\n");
     const std::vector<ColumnData> columns = readColumnsText(file, {"x", "y", "z", "w"});
     REQUIRE(columns.size() == 4);
     CHECK(columns[0].name == "x");
-    CHECK(columns[3].values == std::vector<double>{4});
+    CHECK(columns[3].values.toDoubles() == std::vector<double>{4});
   }
   SECTION("a row with another count is an error with its line") {
     writeFile(file, "0 0 1\n0 1\n");
