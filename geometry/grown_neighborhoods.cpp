@@ -56,12 +56,8 @@ NeighborLists grownAll(Positions points, const GrownOptions& options, const Prog
   result.offsets.assign(n + 1, 0);
   for (std::size_t q = 0; q < n; ++q) result.offsets[q + 1] = result.offsets[q] + lists[q].size();
   result.indices.resize(result.offsets.back());
-  result.sqDistances.resize(result.offsets.back());
   for (std::size_t q = 0; q < n; ++q)
-    for (std::size_t j = 0; j < lists[q].size(); ++j) {
-      result.sqDistances[result.offsets[q] + j] = lists[q][j].first;
-      result.indices[result.offsets[q] + j] = lists[q][j].second;
-    }
+    for (std::size_t j = 0; j < lists[q].size(); ++j) result.indices[result.offsets[q] + j] = lists[q][j].second;
   return result;
 }
 

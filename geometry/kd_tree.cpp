@@ -285,16 +285,16 @@ NeighborLists knnAll(Positions points, const KnnOptions& options, const Progress
   lists.offsets.resize(n + 1);
   for (std::size_t i = 0; i <= n; ++i) lists.offsets[i] = i * k;
   lists.indices.resize(n * k);
-  lists.sqDistances.resize(n * k);
   const std::span<const Index> order = tree.leafOrder();
   parallelFor(
       n,
       [&](std::size_t slot) {
         const Index i = order[slot];
         const std::size_t begin = std::size_t{i} * k;
-        impl.nearest(impl.leafPoints[slot], k, lists.indices.data() + begin,
-                     lists.sqDistances.data() + begin, std::numeric_limits<double>::infinity(),
-                     options.includeSelf ? KdTree::noIndex : i, false);
+        thread_local std::vector<double> sqDistances;
+        sqDistances.resize(k);
+        impl.nearest(impl.leafPoints[slot], k, lists.indices.data() + begin, sqDistances.data(),
+                     std::numeric_limits<double>::infinity(), options.includeSelf ? KdTree::noIndex : i, false);
       },
       progress, 256);
   return lists;
@@ -315,7 +315,6 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
   const std::size_t blockCount = (n + blockSize - 1) / blockSize;
   struct Block {
     std::vector<Index> indices;
-    std::vector<double> sqDistances;
   };
   std::vector<Block> blocks(blockCount);
   std::vector<std::size_t> counts(n);
@@ -339,15 +338,10 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
             count = impl.nearest(impl.leafPoints[slot], nearestIndices.size(), nearestIndices.data(),
                                  nearestSqDistances.data(), sqRadius, excluded, false);
             block.indices.insert(block.indices.end(), nearestIndices.begin(), nearestIndices.begin() + static_cast<std::ptrdiff_t>(count));
-            block.sqDistances.insert(block.sqDistances.end(), nearestSqDistances.begin(),
-                                     nearestSqDistances.begin() + static_cast<std::ptrdiff_t>(count));
           } else {
             impl.ball(impl.leafPoints[slot], sqRadius, excluded, found);
             count = found.size();
-            for (const auto& [sqDist, index] : found) {
-              block.sqDistances.push_back(sqDist);
-              block.indices.push_back(index);
-            }
+            for (const auto& hit : found) block.indices.push_back(hit.second);
           }
           starts[i] = start;
           counts[i] = count;
@@ -361,15 +355,12 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
   lists.offsets[0] = 0;
   for (std::size_t i = 0; i < n; ++i) lists.offsets[i + 1] = lists.offsets[i] + counts[i];
   lists.indices.resize(lists.offsets[n]);
-  lists.sqDistances.resize(lists.offsets[n]);
   std::vector<std::size_t> blockOf(n);
   for (std::size_t slot = 0; slot < n; ++slot) blockOf[order[slot]] = slot / blockSize;
   parallelFor(n, [&](std::size_t i) {
     const Block& block = blocks[blockOf[i]];
     std::copy_n(block.indices.begin() + static_cast<std::ptrdiff_t>(starts[i]), counts[i],
                 lists.indices.begin() + static_cast<std::ptrdiff_t>(lists.offsets[i]));
-    std::copy_n(block.sqDistances.begin() + static_cast<std::ptrdiff_t>(starts[i]), counts[i],
-                lists.sqDistances.begin() + static_cast<std::ptrdiff_t>(lists.offsets[i]));
   });
   return lists;
 }

@@ -9,14 +9,15 @@
 
 namespace pcflow {
 
-// Point i's neighbors are indices[offsets[i] .. offsets[i+1]), with their
-// squared distances to point i at the same positions of sqDistances. Each
-// list is sorted by (squared distance, then index), so ties are broken the
-// same way whatever built the lists and whatever the thread count.
+// Point i's neighbors are indices[offsets[i] .. offsets[i+1]). Each list is
+// sorted by (squared distance to point i, then index), so ties are broken the
+// same way whatever built the lists and whatever the thread count. The
+// distances themselves are not kept: every consumer has the positions and
+// recomputes (p_j - p_i).squaredNorm(), the same double the search compared,
+// for a third of the memory (8 bytes a neighbor fewer).
 struct NeighborLists {
   std::vector<std::size_t> offsets;  // size() + 1 entries, offsets[0] == 0
   std::vector<Index> indices;        // offsets.back() entries
-  std::vector<double> sqDistances;   // offsets.back() entries
 
   // Number of points (lists); 0 for default-constructed lists.
   std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
@@ -24,11 +25,6 @@ struct NeighborLists {
   // Point i's neighbor indices, nearest first.
   std::span<const Index> of(std::size_t i) const {
     return std::span<const Index>(indices).subspan(offsets[i], offsets[i + 1] - offsets[i]);
-  }
-
-  // Squared distances of of(i), in the same order.
-  std::span<const double> sqDistancesOf(std::size_t i) const {
-    return std::span<const double>(sqDistances).subspan(offsets[i], offsets[i + 1] - offsets[i]);
   }
 };
 

@@ -41,12 +41,14 @@ PcaFrames pcaFrames(Positions points, const NeighborLists& neighbors,
   checkInputs(points, neighbors, options);
   const std::size_t n = points.size();
   PcaFrames frames;
-  frames.centroid.resize(n);
   frames.normal.resize(n);
-  frames.tangent.resize(n);
-  frames.bitangent.resize(n);
-  frames.eigenvalues.resize(n);
   frames.surfaceVariation.resize(n);
+  if (options.tangentFrames) {
+    frames.centroid.resize(n);
+    frames.tangent.resize(n);
+    frames.bitangent.resize(n);
+    frames.eigenvalues.resize(n);
+  }
   frames.status.resize(n);
 
   parallelFor(
@@ -60,12 +62,13 @@ PcaFrames pcaFrames(Positions points, const NeighborLists& neighbors,
         fit.init(query);
         for (std::size_t j = 0; j < nbrs.size(); ++j) fit.add(points[nbrs[j]], weights[j]);
         frames.status[i] = fit.finalize();
-        frames.centroid[i] = fit.centroid();
         frames.normal[i] = fit.normal();
+        frames.surfaceVariation[i] = fit.surfaceVariation();
+        if (!options.tangentFrames) return;
+        frames.centroid[i] = fit.centroid();
         frames.tangent[i] = fit.tangent();
         frames.bitangent[i] = fit.bitangent();
         frames.eigenvalues[i] = fit.eigenvalues();
-        frames.surfaceVariation[i] = fit.surfaceVariation();
       },
       progress);
   return frames;

@@ -23,10 +23,15 @@ struct PcaFrameOptions {
   // neighbor with a compact kernel. Neighbors beyond a positive radius get
   // weight 0. Must be >= 0 and finite.
   double radius = 0;
+  // Fill centroid, tangent, bitangent and eigenvalues too. false: normal,
+  // surface variation and status only, 33 bytes a point instead of 129 (what
+  // PCAFrame computes when nothing reads its `frames` output).
+  bool tangentFrames = true;
 };
 
 // One entry per point; see PlaneFit for each field. Where status is
-// undefined, normal, tangent and bitangent are zero vectors.
+// undefined, normal, tangent and bitangent are zero vectors. centroid,
+// tangent, bitangent and eigenvalues are empty without tangentFrames.
 struct PcaFrames {
   std::vector<Vec3> centroid;
   std::vector<Vec3> normal;

@@ -15,30 +15,26 @@ Digest digestValue(const Neighbors& neighbors) {
   Hasher hasher;
   hasher.text("Neighbors")
       .array(std::span<const std::size_t>(neighbors.offsets))
-      .array(std::span<const Index>(neighbors.indices))
-      .array(std::span<const double>(neighbors.sqDistances));
+      .array(std::span<const Index>(neighbors.indices));
   return hasher.finish();
 }
 
 void serializeValue(const Neighbors& neighbors, ByteWriter& out) {
   out.array(std::span<const std::size_t>(neighbors.offsets));
   out.array(std::span<const Index>(neighbors.indices));
-  out.array(std::span<const double>(neighbors.sqDistances));
 }
 
 std::shared_ptr<const void> deserializeValue(TypeTag<Neighbors>, ByteReader& in) {
   auto neighbors = std::make_shared<Neighbors>();
   neighbors->offsets = in.array<std::size_t>();
   neighbors->indices = in.array<Index>();
-  neighbors->sqDistances = in.array<double>();
   const auto& offsets = neighbors->offsets;
   // Default-constructed lists (no offsets at all) serialize too, so they
   // must read back rather than count as corrupt.
-  const bool empty = offsets.empty() && neighbors->indices.empty() && neighbors->sqDistances.empty();
+  const bool empty = offsets.empty() && neighbors->indices.empty();
   const bool consistent = empty || (!offsets.empty() && offsets.front() == 0 &&
                                     std::is_sorted(offsets.begin(), offsets.end()) &&
-                                    offsets.back() == neighbors->indices.size() &&
-                                    neighbors->indices.size() == neighbors->sqDistances.size());
+                                    offsets.back() == neighbors->indices.size());
   if (!consistent) throw CorruptData("neighbor lists are inconsistent");
   const std::size_t points = neighbors->size();
   for (Index index : neighbors->indices)
@@ -54,17 +50,11 @@ nlohmann::json summarizeValue(const Neighbors& neighbors) {
     least = std::min(least, count);
     most = std::max(most, count);
   }
-  double meanDistance = 0;
-  for (double sq : neighbors.sqDistances) meanDistance += std::sqrt(sq);
-  if (!neighbors.sqDistances.empty()) meanDistance /= static_cast<double>(neighbors.sqDistances.size());
-  return {{"points", points},
-          {"edges", neighbors.indices.size()},
-          {"min_neighbors", least},
-          {"max_neighbors", most},
-          {"mean_distance", meanDistance}};
+  return {{"points", points}, {"edges", neighbors.indices.size()}, {"min_neighbors", least}, {"max_neighbors", most}};
 }
 
-CompareReport compareValues(const Neighbors& expected, const Neighbors& actual, const CompareTolerance& tolerance) {
+// Lists are exact (indices), so no tolerance applies.
+CompareReport compareValues(const Neighbors& expected, const Neighbors& actual, const CompareTolerance&) {
   CompareReport report;
   if (expected.offsets != actual.offsets) {
     report.fail("neighbor list sizes differ");
@@ -72,10 +62,7 @@ CompareReport compareValues(const Neighbors& expected, const Neighbors& actual, 
   }
   std::size_t differing = 0, first = 0;
   for (std::size_t e = 0; e < expected.indices.size(); ++e) {
-    const double a = expected.sqDistances[e], b = actual.sqDistances[e];
-    const bool same = expected.indices[e] == actual.indices[e] &&
-                      std::abs(a - b) <= tolerance.relative * std::max(a, b) + tolerance.absolute;
-    if (!same && differing++ == 0) first = e;
+    if (expected.indices[e] != actual.indices[e] && differing++ == 0) first = e;
   }
   if (differing)
     report.fail(std::to_string(differing) + " of " + std::to_string(expected.indices.size()) +
@@ -84,8 +71,7 @@ CompareReport compareValues(const Neighbors& expected, const Neighbors& actual, 
 }
 
 std::size_t byteSizeOf(const Neighbors& neighbors) {
-  return neighbors.offsets.size() * sizeof(std::size_t) + neighbors.indices.size() * sizeof(Index) +
-         neighbors.sqDistances.size() * sizeof(double);
+  return neighbors.offsets.size() * sizeof(std::size_t) + neighbors.indices.size() * sizeof(Index);
 }
 
 }  // namespace pcflow

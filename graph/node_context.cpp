@@ -1,5 +1,7 @@
 #include "pcflow/graph/node_context.hpp"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 namespace pcflow {
@@ -63,6 +65,10 @@ const std::vector<std::int64_t>& NodeContext::integers(std::string_view name) co
 }
 const std::vector<std::string>& NodeContext::texts(std::string_view name) const {
   return typed<std::vector<std::string>>(name, "a list of texts");
+}
+
+bool NodeContext::wants(std::string_view port) const {
+  return !wanted_ || std::find(wanted_->begin(), wanted_->end(), port) != wanted_->end();
 }
 
 void NodeContext::set(std::string_view port, Value value) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,10 @@ class NodeContext {
   const std::vector<std::string>& texts(std::string_view name) const;
 
   // ---- outputs
+  // Whether anything reads `port`: a node may skip building an output nobody
+  // wants (PCAFrame's `frames`). Every output is wanted unless the runtime
+  // said otherwise.
+  bool wants(std::string_view port) const;
   void set(std::string_view port, Value value);
   template <class T>
   void set(std::string_view port, T value) {
@@ -83,6 +88,8 @@ class NodeContext {
   void wrote(const std::filesystem::path& path);
 
   // ---- for the runtime
+  // The outputs that are wired or kept; the others need not be set.
+  void setWantedOutputs(std::vector<std::string> ports) { wanted_ = std::move(ports); }
   std::map<std::string, Value, std::less<>> takeOutputs() { return std::move(outputs_); }
   const std::vector<std::pair<std::string, std::string>>& notes() const { return notes_; }
   const std::vector<std::filesystem::path>& filesWritten() const { return files_; }
@@ -98,6 +105,7 @@ class NodeContext {
   std::map<std::string, std::vector<Value>, std::less<>> inputs_;
   NodeHooks& hooks_;
   std::map<std::string, Value, std::less<>> outputs_;
+  std::optional<std::vector<std::string>> wanted_;
   std::vector<std::pair<std::string, std::string>> notes_;
   std::vector<std::filesystem::path> files_;
   std::vector<std::shared_ptr<std::atomic<std::size_t>>> counters_;

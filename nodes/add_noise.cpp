@@ -10,7 +10,7 @@ namespace pcflow::nodes {
 
 static NodeSpec addNoiseSpec() {
   return NodeSpec("AddNoise", "Perturb positions and normals with the survey's noise models (§6.2)")
-      .category("sources")
+      .category("attributes")
       .version(1)
       .input("points", typeOf<PointCloud>())
       .output("points", typeOf<PointCloud>(),

@@ -21,7 +21,7 @@ static std::vector<std::string> joinedNames(const std::vector<std::string>& file
 
 static NodeSpec attachColumnsSpec() {
   return NodeSpec("AttachColumns", "Add per-point columns read from a text file aligned with the points")
-      .category("sources")
+      .category("attributes")
       .version(1)
       .input("points", typeOf<PointCloud>())
       .output("points", typeOf<PointCloud>(), {.doc = "the input cloud with the file's columns added"})

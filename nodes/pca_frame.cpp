@@ -37,15 +37,18 @@ static void runPcaFrame(NodeContext& context) {
                              " points; the cloud has " + std::to_string(cloud.size()));
   PcaFrameOptions options;
   options.kernel = parseKernel(context.text("kernel"));
+  options.tangentFrames = context.wants("frames");
   // auto: radius 0, which pcaFrames reads as each neighborhood's farthest neighbor
   if (context.length("radius").unit != LengthUnit::automatic) options.radius = resolveLength(context, "radius", cloud);
   PcaFrames fitted = pcaFrames(cloud.positions(), neighbors, options, context.progress(cloud.size()));
 
   Column status = fitStatusColumn(context, "frame_status", fitted.status, "frames",
                                   "too few or collinear neighbors; their normal is zero");
-  context.set("points", cloud.with(Column::vectors("normal", fitted.normal))
+  // the frames keep their own copy of the normals only when they are built
+  context.set("points", cloud.with(Column::vectors("normal", options.tangentFrames ? fitted.normal : std::move(fitted.normal)))
                             .with(Column::scalars("surface_variation", std::move(fitted.surfaceVariation)))
                             .with(std::move(status)));
+  if (!options.tangentFrames) return;
   Frames frames;
   frames.centroid = std::move(fitted.centroid);
   frames.normal = std::move(fitted.normal);

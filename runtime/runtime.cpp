@@ -4,6 +4,7 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 
@@ -56,6 +57,7 @@ struct Runtime::Run {
     std::atomic<int> pendingProducers{0};
     std::atomic<int> pendingConsumers{0};
     std::shared_ptr<const CachedOutputs> outputs;
+    std::vector<std::string> wanted;  // the output ports to build
     NodeRecord record;
     std::mutex mutex;  // record.warnings
   };
@@ -117,6 +119,24 @@ struct Runtime::Run {
       state.pendingProducers = static_cast<int>(state.producers.size());
       state.pendingConsumers = static_cast<int>(state.consumers.size());
     }
+    for (std::size_t i = 0; i < states.size(); ++i)
+      for (const auto& port : pipeline.nodes[i].spec().outputs())
+        if (!options.buildUnwired || isWired(pipeline.nodes[i].id, port.name) ||
+            options.buildUnwired(pipeline.nodes[i].id, port))
+          states[i].wanted.push_back(port.name);
+  }
+
+  bool isWired(const std::string& node, const std::string& port) const {
+    for (const auto& consumer : pipeline.nodes)
+      for (const auto& [input, wires] : consumer.inputs)
+        for (const auto& wire : wires)
+          if (wire.node == node && wire.port == port) return true;
+    return false;
+  }
+
+  // An entry serves a node only when it holds every output this run builds.
+  static bool holdsAll(const CachedOutputs& outputs, const std::vector<std::string>& ports) {
+    return std::all_of(ports.begin(), ports.end(), [&](const std::string& port) { return outputs.values.count(port); });
   }
 
   bool shouldStop() const { return runtime.cancelRequested_.load() || failed.load(); }
@@ -221,14 +241,15 @@ struct Runtime::Run {
     const bool cacheable = options.useCache && spec.deterministic();
 
     if (cacheable) {
-      if (auto hit = runtime.memory_.find(record.key); hit && filesIntact(*hit)) {
+      if (auto hit = runtime.memory_.find(record.key); hit && holdsAll(*hit, state.wanted) && filesIntact(*hit)) {
         record.outcome = NodeOutcome::memoryHit;
         finish(state, std::move(hit), started);
         return;
       }
       if (disk) {
         std::string problem;
-        if (auto loaded = disk->load(record.key, runtime.registry_, &problem); loaded && filesIntact(*loaded)) {
+        if (auto loaded = disk->load(record.key, runtime.registry_, &problem);
+            loaded && holdsAll(*loaded, state.wanted) && filesIntact(*loaded)) {
           auto hit = std::make_shared<const CachedOutputs>(std::move(*loaded));
           runtime.memory_.insert(record.key, hit);
           record.outcome = NodeOutcome::diskHit;
@@ -242,6 +263,7 @@ struct Runtime::Run {
     if (options.progress) options.progress->nodeStarted(node.id, spec.type());
     Hooks hooks(*this, state);
     NodeContext context(node.id, spec, node.params, std::move(inputValues), hooks);
+    if (options.buildUnwired) context.setWantedOutputs(state.wanted);
     tbb::this_task_arena::isolate([&] { node.type->run(context); });
     if (shouldStop() && runtime.cancelRequested_.load()) throw Cancelled();
 
@@ -251,7 +273,10 @@ struct Runtime::Run {
     outputs->values = context.takeOutputs();
     for (const auto& port : spec.outputs()) {
       auto value = outputs->values.find(port.name);
-      if (value == outputs->values.end()) throw std::logic_error("the node did not set its output '" + port.name + "'");
+      if (value == outputs->values.end()) {
+        if (!context.wants(port.name)) continue;
+        throw std::logic_error("the node did not set its output '" + port.name + "'");
+      }
       if (value->second.is<PointCloud>())
         for (const auto& column : port.options.adds)
           if (!value->second.as<PointCloud>().has(column))

@@ -34,6 +34,9 @@ struct RunOptions {
   std::map<std::string, Value, std::less<>> bindings{};
   // Which outputs the result keeps once nobody needs them; default: all.
   std::function<bool(const std::string& node, const std::string& port, const Value&)> keep{};
+  // Which outputs that no node reads are built at all; default: all, since a
+  // host application may read any of them. `pcflow run` builds only tables.
+  std::function<bool(const std::string& node, const PortSpec& port)> buildUnwired{};
 };
 
 class RunResult {

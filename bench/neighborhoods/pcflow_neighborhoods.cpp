@@ -137,7 +137,7 @@ int makeData(const fs::path& dir, std::size_t n, std::size_t qualityN, const fs:
 // ---- Timed operations ----------------------------------------------------
 
 std::vector<Vec3> pcaNormals(Positions points, std::size_t k) {
-  return pcaFrames(points, knnAll(points, {.k = k})).normal;
+  return pcaFrames(points, knnAll(points, {.k = k}), {.tangentFrames = false}).normal;  // PCAFrame without `frames` wired
 }
 
 double peakRssMib() {
@@ -173,7 +173,7 @@ int runOperation(const Args& args) {
       const NeighborLists lists = knnAll(points, {.k = args.k});
       seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       check = 0;
-      for (std::size_t i = 0; i < lists.size(); ++i) check += std::sqrt(lists.sqDistances[lists.offsets[i + 1] - 1]);
+      for (std::size_t i = 0; i < lists.size(); ++i) check += (points[lists.indices[lists.offsets[i + 1] - 1]] - points[i]).norm();
       continue;
     }
     if (args.op == "normals") {

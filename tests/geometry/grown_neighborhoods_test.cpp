@@ -55,7 +55,8 @@ TEST_CASE("grown neighborhoods of a grid equal its balls", "[neighborhoods]") {
   for (std::size_t q = 0; q < points.size(); ++q) {
     INFO(q);
     CHECK(asSet(grown.of(q)) == asSet(ball.of(q)));
-    const auto sq = grown.sqDistancesOf(q);
+    std::vector<double> sq;
+    for (Index p : grown.of(q)) sq.push_back((points[p] - points[q]).squaredNorm());
     CHECK(std::is_sorted(sq.begin(), sq.end()));
   }
 }

@@ -66,9 +66,11 @@ Hits bruteForce(const std::vector<Vec3>& points, const Vec3& query, Index exclud
   return hits;
 }
 
-Hits asHits(std::span<const Index> indices, std::span<const double> sqDists) {
+// Point i's list with the squared distances the lists no longer store,
+// recomputed as the search computed them.
+Hits asHits(const std::vector<Vec3>& points, const NeighborLists& lists, std::size_t i) {
   Hits hits;
-  for (std::size_t j = 0; j < indices.size(); ++j) hits.emplace_back(sqDists[j], indices[j]);
+  for (Index j : lists.of(i)) hits.emplace_back(sqDist(points[j], points[i]), j);
   return hits;
 }
 
@@ -80,7 +82,7 @@ void requireKnnMatchesBruteForce(const std::vector<Vec3>& points, std::size_t k,
   for (std::size_t i = 0; i < points.size(); ++i) {
     Hits expected = bruteForce(points, points[i], includeSelf ? KdTree::noIndex : Index(i));
     expected.resize(k);
-    if (asHits(lists.of(i), lists.sqDistancesOf(i)) != expected) ++mismatches;
+    if (asHits(points, lists, i) != expected) ++mismatches;
   }
   CHECK(mismatches == 0);
 }
@@ -96,13 +98,13 @@ void requireRadiusMatchesBruteForce(const std::vector<Vec3>& points, double radi
     for (const auto& hit : all)
       if (hit.first <= radius * radius) expected.push_back(hit);
     if (maxNeighbors != 0 && expected.size() > maxNeighbors) expected.resize(maxNeighbors);
-    if (asHits(lists.of(i), lists.sqDistancesOf(i)) != expected) ++mismatches;
+    if (asHits(points, lists, i) != expected) ++mismatches;
   }
   CHECK(mismatches == 0);
 }
 
 bool sameLists(const NeighborLists& a, const NeighborLists& b) {
-  return a.offsets == b.offsets && a.indices == b.indices && a.sqDistances == b.sqDistances;
+  return a.offsets == b.offsets && a.indices == b.indices;
 }
 
 }  // namespace
@@ -145,8 +147,8 @@ TEST_CASE("knnAll equals brute force on integer grids with massive ties", "[knn]
     // Without self, the two other copies come first, at distance 0.
     const NeighborLists lists = knnAll(points, {.k = 2, .includeSelf = false});
     for (std::size_t i = 0; i < points.size(); ++i) {
-      REQUIRE(lists.sqDistancesOf(i)[0] == 0.0);
-      REQUIRE(lists.sqDistancesOf(i)[1] == 0.0);
+      REQUIRE(asHits(points, lists, i)[0].first == 0.0);
+      REQUIRE(asHits(points, lists, i)[1].first == 0.0);
       REQUIRE(lists.of(i)[0] != i);
       REQUIRE(lists.of(i)[1] != i);
     }
@@ -163,8 +165,9 @@ TEST_CASE("knnAll with includeSelf puts the point first unless a duplicate ties"
   const NeighborLists lists = knnAll(points, {.k = 4});
   for (std::size_t i = 0; i < points.size(); ++i) {
     REQUIRE(lists.of(i)[0] == i);
-    REQUIRE(lists.sqDistancesOf(i)[0] == 0.0);
-    REQUIRE(std::is_sorted(lists.sqDistancesOf(i).begin(), lists.sqDistancesOf(i).end()));
+    const Hits hits = asHits(points, lists, i);
+    REQUIRE(hits[0].first == 0.0);
+    REQUIRE(std::is_sorted(hits.begin(), hits.end()));
   }
 }
 

@@ -56,7 +56,6 @@ Neighbors triangleNeighbors() {
   Neighbors neighbors;
   neighbors.offsets = {0, 2, 4, 6};
   neighbors.indices = {1, 2, 0, 2, 0, 1};
-  neighbors.sqDistances = {1, 2, 1, 1, 2, 1};
   return neighbors;
 }
 
@@ -108,22 +107,18 @@ TEST_CASE("Neighbors: serialize then deserialize gives equal lists and digest", 
     const Neighbors back = readBack<Neighbors>(bytesOf(neighbors));
     CHECK(back.offsets == neighbors.offsets);
     CHECK(back.indices == neighbors.indices);
-    CHECK(back.sqDistances == neighbors.sqDistances);
     CHECK(digestValue(back) == digestValue(neighbors));
     CHECK(compareValues(neighbors, back, {}).equal);
   }
   CHECK(Value::of(triangleNeighbors()).typeName() == "Neighbors");
-  CHECK(byteSizeOf(triangleNeighbors()) == 4 * sizeof(std::size_t) + 6 * sizeof(Index) + 6 * sizeof(double));
+  CHECK(byteSizeOf(triangleNeighbors()) == 4 * sizeof(std::size_t) + 6 * sizeof(Index));
 }
 
-TEST_CASE("Neighbors: the digest changes with any index, distance or list boundary", "[graph]") {
+TEST_CASE("Neighbors: the digest changes with any index or list boundary", "[graph]") {
   const Digest reference = digestValue(triangleNeighbors());
   Neighbors index = triangleNeighbors();
   index.indices[5] = 2;
   CHECK(digestValue(index) != reference);
-  Neighbors distance = triangleNeighbors();
-  distance.sqDistances[0] = std::nextafter(1.0, 2.0);
-  CHECK(digestValue(distance) != reference);
   // the same entries split differently between the points
   Neighbors boundary = triangleNeighbors();
   boundary.offsets = {0, 1, 4, 6};
@@ -146,19 +141,14 @@ TEST_CASE("Neighbors: truncated or inconsistent bytes throw CorruptData", "[grap
   Neighbors shortLists = triangleNeighbors();
   shortLists.offsets.back() = 5;
   CHECK_THROWS_AS(readBack<Neighbors>(serialized(shortLists)), CorruptData);
-  Neighbors missingDistance = triangleNeighbors();
-  missingDistance.sqDistances.pop_back();
-  CHECK_THROWS_AS(readBack<Neighbors>(serialized(missingDistance)), CorruptData);
   Neighbors outside = triangleNeighbors();
   outside.indices[3] = 3;  // there are only 3 points
   CHECK_THROWS_WITH(readBack<Neighbors>(serialized(outside)), "neighbor index out of range");
 }
 
-TEST_CASE("Neighbors compare: exact indices, distances within the relative tolerance", "[graph]") {
+TEST_CASE("Neighbors compare: exact indices", "[graph]") {
   const Neighbors expected = triangleNeighbors();
-  Neighbors close = expected;
-  close.sqDistances[1] *= 1 + 1e-12;
-  CHECK(compareValues(expected, close, {}).equal);
+  CHECK(compareValues(expected, expected, {}).equal);
 
   Neighbors swapped = expected;
   swapped.indices[2] = 2;
@@ -167,26 +157,20 @@ TEST_CASE("Neighbors compare: exact indices, distances within the relative toler
   REQUIRE(report.differences.size() == 1);
   CHECK(report.differences[0] == "2 of 6 neighbor entries differ; first at entry 2");
 
-  Neighbors far = expected;
-  far.sqDistances[4] = 2.1;
-  CHECK_FALSE(compareValues(expected, far, {}).equal);
-
   Neighbors resized = expected;
   resized.offsets = {0, 1, 4, 6};
   CHECK(compareValues(expected, resized, {}).differences.at(0) == "neighbor list sizes differ");
 }
 
-TEST_CASE("Neighbors summary: counts and the mean distance", "[graph]") {
+TEST_CASE("Neighbors summary: counts", "[graph]") {
   Neighbors uneven;
   uneven.offsets = {0, 1, 3};
   uneven.indices = {1, 0, 1};
-  uneven.sqDistances = {4, 4, 0};
   const nlohmann::json summary = summarizeValue(uneven);
   CHECK(summary["points"] == 2);
   CHECK(summary["edges"] == 3);
   CHECK(summary["min_neighbors"] == 1);
   CHECK(summary["max_neighbors"] == 2);
-  CHECK(summary["mean_distance"].get<double>() == Approx((2.0 + 2.0 + 0.0) / 3));
 }
 
 // ---- Frames -----------------------------------------------------------------------

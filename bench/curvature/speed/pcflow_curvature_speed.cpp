@@ -80,12 +80,9 @@ NeighborLists readNeighbors(const fs::path& file, Positions points) {
   if (!in.read(reinterpret_cast<char*>(lists.indices.data()), static_cast<std::streamsize>(n * k * sizeof(Index))))
     throw std::runtime_error("'" + file.string() + "' is shorter than " + std::to_string(n) + " lists");
   lists.offsets.resize(n + 1);
-  lists.sqDistances.resize(n * k);
   for (std::size_t i = 0; i <= n; ++i) lists.offsets[i] = i * k;
-  for (std::size_t i = 0; i < n * k; ++i) {
+  for (std::size_t i = 0; i < n * k; ++i)
     if (lists.indices[i] >= n) throw std::runtime_error("'" + file.string() + "': index out of range");
-    lists.sqDistances[i] = (points[lists.indices[i]] - points[i / k]).squaredNorm();
-  }
   return lists;
 }
 
@@ -152,7 +149,7 @@ int makeData(const fs::path& dir, std::size_t n, std::size_t k, double noiseFrac
         *first = static_cast<Index>(i);
       else
         std::iter_swap(first, self);
-      meanRadius += std::sqrt(lists.sqDistances[lists.offsets[i + 1] - 1]);
+      meanRadius += (points[lists.indices[lists.offsets[i + 1] - 1]] - points[i]).norm();
     }
     meanRadius /= static_cast<double>(n);
 
