@@ -94,7 +94,7 @@ static std::string toText(double value) {
   return text.str();
 }
 
-static double diagonalOf(Positions positions) {
+double diagonalOf(Positions positions) {
   if (positions.empty()) return 0;
   Vec3 low = positions[0], high = positions[0];
   for (const Vec3& p : positions) {
@@ -115,12 +115,15 @@ void comparePositions(Positions expected, Positions actual, const std::vector<st
   offenders.reportTo(report, expected.size());
 }
 
+bool isUnitOrZero(const Vec3& v) {
+  const double norm = v.norm();
+  return norm == 0 || std::abs(norm - 1) < 1e-6;
+}
+
 static bool isUnitVectorColumn(const Column& column) {
   if (column.width() != 3 || column.integer()) return false;
-  for (const Vec3& v : column.vec3()) {
-    const double norm = v.norm();
-    if (!(norm == 0 || std::abs(norm - 1) < 1e-6)) return false;
-  }
+  for (const Vec3& v : column.vec3())
+    if (!isUnitOrZero(v)) return false;
   return true;
 }
 

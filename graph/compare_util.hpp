@@ -20,8 +20,16 @@ nlohmann::json summarizeColumn(const Column& column);
 std::vector<std::size_t> matchPoints(const PointCloud& expected, const PointCloud& actual,
                                      const CompareTolerance& tolerance);
 
+// The bounding-box diagonal comparePositions scales its tolerance by.
+double diagonalOf(Positions positions);
+
 void comparePositions(Positions expected, Positions actual, const std::vector<std::size_t>& match,
                       const CompareTolerance& tolerance, CompareReport& report);
+
+// What makes a row of a 3-wide column a unit vector for compareColumn: unit
+// length (within 1e-6) or zero. A column is compared by angle when every row
+// of both sides is one.
+bool isUnitOrZero(const Vec3& v);
 
 // Unit-vector columns (every row of unit length or zero) by angle; integer
 // columns exactly; others by relative tolerance.

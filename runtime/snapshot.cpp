@@ -8,6 +8,7 @@
 
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/runtime/base64.hpp"
+#include "pcflow/runtime/snapshot_fingerprint.hpp"
 
 namespace pcflow {
 namespace fs = std::filesystem;
@@ -123,9 +124,13 @@ nlohmann::json makeSnapshot(const Value& value, const std::string& source, std::
   snapshot["digest"] = value.digest().hex();
   snapshot["tolerance"] = toleranceJson(tolerance);
   snapshot["summary"] = value.summary();
-  ByteWriter bytes;
-  value.type().serialize(value.raw(), bytes);
-  if (bytes.bytes().size() <= payloadLimit) snapshot["payload"] = base64Encode(bytes.bytes());
+  if (value.byteSize() <= payloadLimit) {
+    ByteWriter bytes;
+    value.type().serialize(value.raw(), bytes);
+    snapshot["payload"] = base64Encode(bytes.bytes());
+  } else if (auto fingerprint = makeFingerprint(value, tolerance, {.budget = payloadLimit})) {
+    snapshot["fingerprint"] = std::move(*fingerprint);
+  }
   return snapshot;
 }
 
@@ -164,7 +169,13 @@ std::vector<std::string> compareWithSnapshot(const nlohmann::json& snapshot, con
                             expected.at(count).dump() + ", got " + actual.at(count).dump());
       return differences;
     }
-  compareSummaries(expected, actual, "", tolerance, differences);
+  // A fingerprint checks every point within the tolerances; the summary's
+  // statistics would not be held to the same tolerances (a shift of every
+  // point within `position` moves a centroid near 0 by more than `relative`).
+  if (snapshot.contains("fingerprint"))
+    differences = compareWithFingerprint(snapshot.at("fingerprint"), value, tolerance);
+  else
+    compareSummaries(expected, actual, "", tolerance, differences);
   constexpr std::size_t kShown = 12;
   if (differences.size() > kShown) {
     const std::size_t more = differences.size() - kShown;
@@ -217,14 +228,28 @@ std::vector<SnapshotVerdict> checkSnapshots(const Pipeline& pipeline, const RunR
     if (verdict.status == SnapshotStatus::matched) {
       if (snapshotWritesAllowed()) fs::remove(pending, error);
     } else if (snapshotWritesAllowed()) {
-      // keep the stored tolerances, so an edited tolerance survives accept
-      const CompareTolerance tolerance = stored ? toleranceFrom(*stored) : CompareTolerance{};
-      writeJson(pending, makeSnapshot(target.value, target.source, options.payloadLimit, tolerance));
+      writePendingSnapshot(pending, target.value, target.source, stored ? &*stored : nullptr, options.payloadLimit);
       verdict.pending = pending;
     }
     verdicts.push_back(std::move(verdict));
   }
   return verdicts;
+}
+
+fs::path pendingSnapshotFor(const fs::path& snapshot) {
+  std::string name = snapshot.filename().string();
+  if (name.ends_with(kSnapshotExtension))
+    name.resize(name.size() - std::string(kSnapshotExtension).size());
+  else
+    name = snapshot.stem().string();
+  return snapshot.parent_path() / (name + kPendingExtension);
+}
+
+void writePendingSnapshot(const fs::path& pending, const Value& value, const std::string& source,
+                          const nlohmann::json* stored, std::size_t payloadLimit) {
+  // the stored tolerances, so that an edited tolerance survives accept
+  const CompareTolerance tolerance = stored ? toleranceFrom(*stored) : CompareTolerance{};
+  writeJson(pending, makeSnapshot(value, source, payloadLimit, tolerance));
 }
 
 std::vector<fs::path> pendingSnapshots(const fs::path& folder) {

@@ -25,14 +25,18 @@ struct SnapshotTarget {
 // What a run's snapshot covers: each sink's inputs, or every node output.
 std::vector<SnapshotTarget> snapshotTargets(const Pipeline& pipeline, const RunResult& result, bool allPorts);
 
-// A snapshot document; the payload (base64 of the serialized value) is kept
-// when it is at most payloadLimit bytes.
+// A snapshot document. The payload (base64 of the serialized value) is kept
+// when the value's byteSize() is at most payloadLimit bytes; a larger
+// PointCloud, Frames or Neighbors keeps a fingerprint instead (a fixed sample
+// and block sums, at most about payloadLimit bytes: snapshot_fingerprint.hpp),
+// made for `tolerance`.
 nlohmann::json makeSnapshot(const Value& value, const std::string& source, std::size_t payloadLimit,
                             const CompareTolerance& tolerance = {});
 
-// Differences between a stored snapshot and a value (empty: they match):
-// values compared by their type's compare when the snapshot has a payload,
-// summaries number by number otherwise.
+// Differences between a stored snapshot and a value (empty: they match),
+// with the snapshot's own tolerances: values compared by their type's compare
+// when the snapshot has a payload, by the fingerprint when it has one,
+// summaries number by number otherwise (snapshots of other large types).
 std::vector<std::string> compareWithSnapshot(const nlohmann::json& snapshot, const Value& value,
                                              const Registry& types);
 
@@ -64,6 +68,13 @@ std::vector<SnapshotVerdict> recordSnapshots(const Pipeline& pipeline, const Run
 // check: compares; writes .snap.new for mismatched or missing ones unless CI=true.
 std::vector<SnapshotVerdict> checkSnapshots(const Pipeline& pipeline, const RunResult& result,
                                             const Registry& types, const SnapshotOptions& options);
+
+// <name>.snap.new beside <name>.snap.json.
+std::filesystem::path pendingSnapshotFor(const std::filesystem::path& snapshot);
+// Writes the .snap.new of `value` with the tolerances of `stored` (the
+// snapshot it failed, or none), as both checkSnapshots and MatchesSnapshot do.
+void writePendingSnapshot(const std::filesystem::path& pending, const Value& value, const std::string& source,
+                          const nlohmann::json* stored, std::size_t payloadLimit);
 
 // The .snap.new files waiting under a folder (recursively).
 std::vector<std::filesystem::path> pendingSnapshots(const std::filesystem::path& folder);

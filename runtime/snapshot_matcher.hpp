@@ -11,16 +11,17 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
-#include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/runtime/snapshot.hpp"
 
 namespace pcflow {
 
 class MatchesSnapshot : public Catch::MatcherBase<Value> {
  public:
-  explicit MatchesSnapshot(std::filesystem::path file, const Registry* types = nullptr)
-      : file_(std::move(file)), types_(types) {}
+  explicit MatchesSnapshot(std::filesystem::path file, const Registry* types = nullptr,
+                           std::size_t payloadLimit = SnapshotOptions{}.payloadLimit)
+      : file_(std::move(file)), types_(types), payloadLimit_(payloadLimit) {}
 
   bool match(const Value& value) const override {
     std::ifstream in(file_);
@@ -29,13 +30,10 @@ class MatchesSnapshot : public Catch::MatcherBase<Value> {
     differences_ = stored.is_object() ? compareWithSnapshot(stored, value, types_ ? *types_ : defaultTypes)
                                       : std::vector<std::string>{"no snapshot at " + file_.string()};
     if (!differences_.empty() && snapshotWritesAllowed()) {
-      std::filesystem::path pending = file_;
-      pending.replace_extension();  // drop .json
-      pending.replace_extension(".snap.new");
-      std::filesystem::create_directories(pending.parent_path());
-      AtomicFile out(pending);
-      out.stream() << makeSnapshot(value, file_.stem().string(), 256 * 1024).dump(2) << '\n';
-      out.commit();
+      // as `pcflow snapshot check` does: the stored tolerances and source are kept
+      const std::string source = stored.is_object() ? stored.value("source", file_.stem().string()) : file_.stem().string();
+      writePendingSnapshot(pendingSnapshotFor(file_), value, source, stored.is_object() ? &stored : nullptr,
+                           payloadLimit_);
     }
     return differences_.empty();
   }
@@ -50,6 +48,7 @@ class MatchesSnapshot : public Catch::MatcherBase<Value> {
  private:
   std::filesystem::path file_;
   const Registry* types_;
+  std::size_t payloadLimit_;
   mutable std::vector<std::string> differences_;
 };
 
