@@ -11,7 +11,9 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <tuple>
 
+#include "pcflow/graph/path_identity.hpp"
 #include "pcflow/graph/pipeline.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 
@@ -49,6 +51,8 @@ class Loader {
   void parseParam(const Param& param, const YAML::Node& written, SourceLocation where, const Pipeline& pipeline,
                   PipelineNode& node);
   void checkPath(const Param& param, const std::string& path, const SourceLocation& where, const std::string& what);
+  void noteFileUse(const PipelineNode& node, const Param& param, const SourceLocation& where);
+  void checkFileUses(const Pipeline& pipeline);
   void loadWires(const YAML::Node& in, PipelineNode& node);
   void resolveWires(Pipeline& pipeline);
   void order(Pipeline& pipeline);
@@ -58,6 +62,17 @@ class Loader {
   const LoadOptions& options_;
   std::string file_;
   std::vector<Diagnostic> diagnostics_;
+
+  // The files path parameters read and write, by (node, parameter): an
+  // override replaces what the file wrote.
+  struct FileUse {
+    std::string node;
+    ParamKind kind;
+    std::string path;            // as given
+    std::filesystem::path file;  // absolute, normal: what is compared
+    SourceLocation where;
+  };
+  std::map<std::pair<std::string, std::string>, FileUse> fileUses_;
 };
 
 // ---- duplicate keys: yaml-cpp 0.7 keeps the last of two equal keys silently,
@@ -318,8 +333,63 @@ void Loader::parseParam(const Param& param, const YAML::Node& written, SourceLoc
     error(std::move(where), what + ": " + e.what(), e.hint());
     return;
   }
-  if (param.kind() == ParamKind::inputPath || param.kind() == ParamKind::outputPath)
+  if (param.kind() == ParamKind::inputPath || param.kind() == ParamKind::outputPath) {
     checkPath(param, std::get<std::string>(node.params[param.name()]), where, what);
+    noteFileUse(node, param, where);
+  }
+}
+
+void Loader::noteFileUse(const PipelineNode& node, const Param& param, const SourceLocation& where) {
+  const std::string& path = std::get<std::string>(node.params.at(param.name()));
+  fileUses_[{node.id, param.name()}] = {node.id, param.kind(), path, absoluteNormalPath(path), where};
+}
+
+// Two nodes writing one file leave one of the outputs, and both would count
+// as cache hits. A node reading a file another node writes reads it before
+// or after the write, as the scheduler happens to order them, unless wires
+// lead from the writer to the reader.
+void Loader::checkFileUses(const Pipeline& pipeline) {
+  std::vector<const FileUse*> uses;
+  for (const auto& [key, use] : fileUses_) uses.push_back(&use);
+  std::stable_sort(uses.begin(), uses.end(), [](const FileUse* a, const FileUse* b) {
+    return std::tie(a->where.line, a->where.column) < std::tie(b->where.line, b->where.column);
+  });
+  auto dependsOn = [&](const std::string& reader, const std::string& writer) {
+    std::set<std::string> seen;
+    std::vector<std::string> pending{reader};
+    while (!pending.empty()) {
+      const PipelineNode* node = pipeline.find(pending.back());
+      pending.pop_back();
+      if (!node) continue;
+      for (const auto& [port, wires] : node->inputs)
+        for (const auto& wire : wires) {
+          if (wire.node == writer) return true;
+          if (seen.insert(wire.node).second) pending.push_back(wire.node);
+        }
+    }
+    return false;
+  };
+  std::map<std::filesystem::path, const FileUse*> firstWriter;
+  for (const FileUse* use : uses) {
+    if (use->kind != ParamKind::outputPath) continue;
+    const auto [writer, first] = firstWriter.emplace(use->file, use);
+    if (!first)
+      error(use->where,
+            "node '" + use->node + "' writes '" + use->path + "', which node '" + writer->second->node +
+                "' also writes (" + writer->second->where.text() + ")",
+            "give each its own file: one would overwrite the other's output");
+  }
+  for (const FileUse* use : uses) {
+    if (use->kind != ParamKind::inputPath) continue;
+    const auto writer = firstWriter.find(use->file);
+    if (writer == firstWriter.end() || writer->second->node == use->node || dependsOn(use->node, writer->second->node))
+      continue;
+    const std::string& writerId = writer->second->node;
+    error(use->where,
+          "node '" + use->node + "' reads '" + use->path + "', which node '" + writerId + "' writes (" +
+              writer->second->where.text() + "), but no wires lead from '" + writerId + "' to it",
+          "wire the value '" + writerId + "' writes instead: its file may be read before or after it is written");
+  }
 }
 
 // Files are checked before anything runs: an input must be readable, an
@@ -448,9 +518,11 @@ void Loader::loadNode(const std::string& id, const YAML::Node& idNode, const YAM
   }
   for (const auto& param : spec.params()) {
     if (given.count(param.name())) continue;
-    if (param.defaultValue())
+    if (param.defaultValue()) {
       node.params[param.name()] = *param.defaultValue();
-    else if (param.required())
+      if (param.kind() == ParamKind::inputPath || param.kind() == ParamKind::outputPath)
+        noteFileUse(node, param, node.where);
+    } else if (param.required())
       error(node.where, "node '" + id + "' (" + spec.type() + ") needs parameter '" + param.name() + "'",
             param.name() + " is " + param.typeDescription());
   }
@@ -692,6 +764,7 @@ Pipeline Loader::load(const std::string& text) {
 
   resolveWires(pipeline);
   order(pipeline);
+  checkFileUses(pipeline);
   // columns flow through resolved wires and typed parameters: only checked
   // once everything else is right
   if (!diagnostics_.empty()) throw PipelineError(diagnostics_);

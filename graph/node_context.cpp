@@ -94,6 +94,6 @@ void NodeContext::note(const std::string& key, const std::string& value) { notes
 
 void NodeContext::warn(const std::string& message) { hooks_.warn(message); }
 
-void NodeContext::wrote(const std::filesystem::path& path) { files_.push_back(path); }
+void NodeContext::wrote(CommittedFile file) { files_.push_back(std::move(file)); }
 
 }  // namespace pcflow

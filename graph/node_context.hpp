@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/geometry/progress.hpp"
 #include "pcflow/graph/node_spec.hpp"
 #include "pcflow/graph/value.hpp"
@@ -79,13 +80,15 @@ class NodeContext {
   // A fact worth showing in `--explain` (e.g. the spacing a length used).
   void note(const std::string& key, const std::string& value);
   void warn(const std::string& message);
-  // A file a sink wrote, recorded so a cache hit can check it is still there.
-  void wrote(const std::filesystem::path& path);
+  // A file a sink wrote, as AtomicFile::commit() (or writePoints, writePng)
+  // reports it: the cache records the digest of the bytes written, and a
+  // later hit checks the file still holds them.
+  void wrote(CommittedFile file);
 
   // ---- for the runtime
   std::map<std::string, Value, std::less<>> takeOutputs() { return std::move(outputs_); }
   const std::vector<std::pair<std::string, std::string>>& notes() const { return notes_; }
-  const std::vector<std::filesystem::path>& filesWritten() const { return files_; }
+  const std::vector<CommittedFile>& filesWritten() const { return files_; }
 
  private:
   const ParamValue& param(std::string_view name) const;
@@ -99,7 +102,7 @@ class NodeContext {
   NodeHooks& hooks_;
   std::map<std::string, Value, std::less<>> outputs_;
   std::vector<std::pair<std::string, std::string>> notes_;
-  std::vector<std::filesystem::path> files_;
+  std::vector<CommittedFile> files_;
   std::vector<std::shared_ptr<std::atomic<std::size_t>>> counters_;
 };
 

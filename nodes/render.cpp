@@ -191,8 +191,7 @@ static void runRender(NodeContext& context) {
   context.throwIfCancelled();
   const std::filesystem::path path = context.text("path");
   createOutputFolder(path);
-  writePng(image, path);
-  context.wrote(path);
+  context.wrote(writePng(image, path));
 }
 
 void addRender(Registry& registry) { registry.add(renderSpec(), runRender); }

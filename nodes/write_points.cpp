@@ -14,7 +14,7 @@ static NodeSpec writePointsSpec() {
       .category("sinks")
       .version(1)
       .input("points", typeOf<PointCloud>())
-      .param(Param::outputPath("path").doc("the file to write; its folder must exist"))
+      .param(Param::outputPath("path").doc("the file to write; its folder is created"))
       .param(Param::choice("format", {"auto", "ply", "ply_ascii", "xyz"}).def("auto").doc(
           "auto: from the extension (.xyz -> xyz, otherwise binary ply)"))
       .doc("PLY: x y z as doubles, then every column as properties (normal -> nx ny nz). XYZ: x y z, plus "
@@ -34,8 +34,7 @@ static void runWritePoints(NodeContext& context) {
     context.warn("XYZ keeps positions and normals only; the other columns are not written");
   context.throwIfCancelled();
   createOutputFolder(path);
-  writePoints(toPointTable(cloud), path, pointFormat);
-  context.wrote(path);
+  context.wrote(writePoints(toPointTable(cloud), path, pointFormat));
 }
 
 void addWritePoints(Registry& registry) { registry.add(writePointsSpec(), runWritePoints); }

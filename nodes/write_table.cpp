@@ -11,7 +11,7 @@ static NodeSpec writeTableSpec() {
       .category("sinks")
       .version(1)
       .input("table", typeOf<Table>())
-      .param(Param::outputPath("path").doc("the file to write; its folder must exist"))
+      .param(Param::outputPath("path").doc("the file to write; its folder is created"))
       .param(Param::choice("format", {"auto", "markdown", "csv", "json"}).def("auto").doc(
           "auto: from the extension (.csv, .json, otherwise markdown)"));
 }
@@ -28,8 +28,7 @@ static void runWriteTable(NodeContext& context) {
   createOutputFolder(path);
   AtomicFile file(path);
   file.stream() << formatTable(table, parseTableFormat(format));
-  file.commit();
-  context.wrote(path);
+  context.wrote(file.commit());
 }
 
 void addWriteTable(Registry& registry) { registry.add(writeTableSpec(), runWriteTable); }

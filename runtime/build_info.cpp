@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <xxhash.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -30,6 +31,12 @@ std::string architectureName() {
 #endif
 }
 
+std::string hex16(std::uint64_t value) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(value));
+  return hex;
+}
+
 }  // namespace
 
 const BuildInfo& buildInfo() {
@@ -38,27 +45,26 @@ const BuildInfo& buildInfo() {
 }
 
 // The bytes of the binary holding this function (libpcflow): any rebuild
-// changes them, so a cache never serves results of other code, even when a
-// developer forgets to bump a node's version.
+// changes them, so the cache never serves results of other pcflow code, even
+// when a developer forgets to bump a built-in node's version. A host
+// application's own nodes live in its binaries, which this does not cover:
+// their version numbers alone tell their results apart (docs/caching.md).
 static std::string libraryDigest() {
   Dl_info info{};
   if (!dladdr(reinterpret_cast<void*>(&libraryDigest), &info) || !info.dli_fname) return "unknown";
   std::ifstream in(info.dli_fname, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(XXH3_64bits(bytes.data(), bytes.size())));
-  return hex;
+  return hex16(XXH3_64bits(bytes.data(), bytes.size()));
+}
+
+std::string fingerprintOf(const BuildInfo& info, const std::string& libraryHash) {
+  const std::string text = info.version + '\n' + info.compiler + '\n' + info.architecture + '\n' + info.buildType +
+                           '\n' + libraryHash;
+  return hex16(XXH3_64bits(text.data(), text.size()));
 }
 
 std::string buildFingerprint() {
-  static const std::string fingerprint = [] {
-    const BuildInfo& info = buildInfo();
-    const std::string text = info.version + '\n' + info.compiler + '\n' + info.architecture + '\n' + info.buildType +
-                             '\n' + libraryDigest();
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(XXH3_64bits(text.data(), text.size())));
-    return std::string(hex);
-  }();
+  static const std::string fingerprint = fingerprintOf(buildInfo(), libraryDigest());
   return fingerprint;
 }
 

@@ -14,8 +14,9 @@ struct BuildInfo {
 
 const BuildInfo& buildInfo();
 
-// 16 hex digits naming this build: buildInfo() and the content of the
-// library binary itself.
+// 16 hex digits naming this build: fingerprintOf(buildInfo(), the XXH3-64
+// of the library binary's bytes, as 16 hex digits).
 std::string buildFingerprint();
+std::string fingerprintOf(const BuildInfo& info, const std::string& libraryHash);
 
 }  // namespace pcflow

@@ -1,5 +1,6 @@
 // What a cache holds for one node key: the node's output values with their
-// digests, and for sinks the files they wrote.
+// digests, for sinks the files they wrote, and what the node said while it
+// ran (a hit replays its warnings: the problem they report is still there).
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -12,9 +13,9 @@
 namespace pcflow {
 
 struct WrittenFile {
-  std::filesystem::path path;  // absolute
+  std::filesystem::path path;  // absolute, normal
   std::uintmax_t size = 0;
-  Digest digest;
+  Digest digest;               // of the bytes as they were written
 };
 
 struct CachedOutputs {
@@ -22,6 +23,7 @@ struct CachedOutputs {
   std::map<std::string, Digest, std::less<>> digests;
   std::vector<WrittenFile> files;
   std::vector<std::pair<std::string, std::string>> notes;  // what the node noted for --explain
+  std::vector<std::string> warnings;                       // the node's own, as it gave them
   std::string nodeType;  // for `pcflow cache ls`
   std::string nodeId;
 

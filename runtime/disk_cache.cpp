@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr char kMagic[8] = {'P', 'C', 'F', 'L', 'O', 'W', 'C', '1'};
-constexpr const char* kNamespacePrefix = "v1-";
+// The entry format's version: v2 added the node's warnings to the header,
+// and the stat cache's lines their ctime and hash time.
+constexpr const char* kNamespacePrefix = "v2-";
 
 bool readWhole(const fs::path& path, std::string& bytes) {
   std::ifstream in(path, std::ios::binary);
@@ -104,6 +106,7 @@ std::optional<CachedOutputs> DiskCache::load(const Digest& key, const Registry& 
     if (expectedEnd != bytes.size()) return reject("has trailing bytes");
     for (const auto& note : header->value("notes", nlohmann::json::array()))
       outputs.notes.emplace_back(note.at(0).get<std::string>(), note.at(1).get<std::string>());
+    for (const auto& warning : header->at("warnings")) outputs.warnings.push_back(warning.get<std::string>());
     for (const auto& file : header->at("files"))
       outputs.files.push_back({fs::path(file.at("path").get<std::string>()), file.at("size").get<std::uintmax_t>(),
                                Digest::fromHex(file.at("digest").get<std::string>())});
@@ -136,6 +139,7 @@ void DiskCache::store(const Digest& key, const CachedOutputs& outputs) const {
     payloads += bytes;
   }
   header["notes"] = outputs.notes;
+  header["warnings"] = outputs.warnings;
   header["files"] = nlohmann::json::array();
   for (const auto& file : outputs.files)
     header["files"].push_back({{"path", file.path.string()}, {"size", file.size}, {"digest", file.digest.hex()}});

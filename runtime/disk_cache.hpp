@@ -22,7 +22,7 @@ class DiskCache {
   explicit DiskCache(std::filesystem::path root);
 
   const std::filesystem::path& root() const { return root_; }
-  // root/v1-<build fingerprint>: the only folder this build reads or writes.
+  // root/v2-<build fingerprint>: the only folder this build reads or writes.
   const std::filesystem::path& namespaceDir() const { return namespace_; }
 
   // The entry for `key`, or nullopt. `problem` says why an entry that

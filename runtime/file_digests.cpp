@@ -1,25 +1,52 @@
 #include "pcflow/runtime/file_digests.hpp"
 
 #include <sys/stat.h>
+#include <time.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "pcflow/geometry/io/atomic_file.hpp"
+#include "pcflow/graph/path_identity.hpp"
 
 namespace pcflow {
+namespace {
+
+std::int64_t nanoseconds(const timespec& time) {
+  return static_cast<std::int64_t>(time.tv_sec) * 1'000'000'000 + time.tv_nsec;
+}
+
+// The clock file timestamps come from: Linux stamps files with the coarse
+// real-time clock, which can lag the precise one by a tick. Against the
+// precise clock a file modified just after being hashed could look older
+// than the hash; against this one it never does.
+std::int64_t fileSystemNow() {
+  timespec now{};
+  ::clock_gettime(CLOCK_REALTIME_COARSE, &now);
+  return nanoseconds(now);
+}
+
+}  // namespace
+
+bool FileDigests::Remembered::trustedFor(const Stat& now) const {
+  return stat == now && std::max(stat.mtimeNanoseconds, stat.ctimeNanoseconds) < hashedAtNanoseconds;
+}
 
 FileDigests::FileDigests(std::filesystem::path store) : store_(std::move(store)) {
   if (store_.empty()) return;
   std::ifstream in(store_);
   std::string line;
-  // one entry per line: digest size mtime inode path (the path last: it may hold spaces)
+  // one entry per line: digest size mtime ctime inode hashed-at path (the
+  // path last: it may hold spaces)
   while (std::getline(in, line)) {
     std::istringstream fields(line);
     std::string hex;
     Remembered entry;
-    if (!(fields >> hex >> entry.stat.size >> entry.stat.mtimeNanoseconds >> entry.stat.inode)) continue;
+    if (!(fields >> hex >> entry.stat.size >> entry.stat.mtimeNanoseconds >> entry.stat.ctimeNanoseconds >>
+          entry.stat.inode >> entry.hashedAtNanoseconds))
+      continue;
     std::string path;
     std::getline(fields >> std::ws, path);
     try {
@@ -32,17 +59,16 @@ FileDigests::FileDigests(std::filesystem::path store) : store_(std::move(store))
 }
 
 std::optional<Digest> FileDigests::of(const std::filesystem::path& file) {
-  std::error_code error;
-  const std::string path = std::filesystem::absolute(file, error).lexically_normal().string();
+  const std::string path = absoluteNormalPath(file).string();
+  const std::int64_t hashedAt = fileSystemNow();  // before the stat: any later edit is at least this new
   struct stat info {};
-  if (error || ::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return std::nullopt;
-  const Stat stat{static_cast<std::uintmax_t>(info.st_size),
-                  static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1'000'000'000 + info.st_mtim.tv_nsec,
+  if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return std::nullopt;
+  const Stat stat{static_cast<std::uintmax_t>(info.st_size), nanoseconds(info.st_mtim), nanoseconds(info.st_ctim),
                   static_cast<std::uint64_t>(info.st_ino)};
   {
     std::lock_guard lock(mutex_);
     auto found = entries_.find(path);
-    if (found != entries_.end() && found->second.stat == stat) return found->second.digest;
+    if (found != entries_.end() && found->second.trustedFor(stat)) return found->second.digest;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
@@ -54,7 +80,7 @@ std::optional<Digest> FileDigests::of(const std::filesystem::path& file) {
   }
   const Digest digest = hasher.finish();
   std::lock_guard lock(mutex_);
-  entries_[path] = {stat, digest};
+  entries_[path] = {stat, digest, hashedAt};
   changed_ = true;
   return digest;
 }
@@ -65,7 +91,8 @@ void FileDigests::save() const {
   AtomicFile out(store_);
   for (const auto& [path, entry] : entries_)
     out.stream() << entry.digest.hex() << ' ' << entry.stat.size << ' ' << entry.stat.mtimeNanoseconds << ' '
-                 << entry.stat.inode << ' ' << path << '\n';
+                 << entry.stat.ctimeNanoseconds << ' ' << entry.stat.inode << ' ' << entry.hashedAtNanoseconds << ' '
+                 << path << '\n';
   out.commit();
 }
 

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pcflow/graph/path_identity.hpp"
+
 namespace pcflow {
 
 std::string canonicalParams(const PipelineNode& node, FileDigests& files) {
@@ -12,6 +14,10 @@ std::string canonicalParams(const PipelineNode& node, FileDigests& files) {
     if (param.kind() == ParamKind::inputPath) {
       const auto digest = files.of(std::get<std::string>(value->second));
       params[param.name()] = {{"content", digest ? digest->hex() : "missing"}};
+    } else if (param.kind() == ParamKind::outputPath) {
+      // the file this run writes: the same relative path run from another
+      // folder is another file, and a hit there would write nothing
+      params[param.name()] = {{"writes", absoluteNormalPath(std::get<std::string>(value->second)).string()}};
     } else {
       params[param.name()] = param.toJson(value->second);
     }

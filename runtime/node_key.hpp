@@ -2,7 +2,8 @@
 // the node type, its implementation version, its canonical typed parameters
 // with defaults filled in, and the digests of its input values. Node ids,
 // thread counts and progress settings are not part of it; files a node reads
-// enter by content, not by name.
+// enter by content, not by name; files it writes by their absolute, normal
+// path (the file this run would write, wherever it runs from).
 #pragma once
 #include <map>
 #include <string>
@@ -16,7 +17,8 @@ namespace pcflow {
 using InputDigests = std::map<std::string, std::vector<Digest>, std::less<>>;
 
 // The parameters in canonical JSON; read files appear as their content
-// digest ("missing" when unreadable, so the node runs and reports why).
+// digest ("missing" when unreadable, so the node runs and reports why),
+// written files as their absolute, normal path.
 std::string canonicalParams(const PipelineNode& node, FileDigests& files);
 
 Digest nodeKey(const PipelineNode& node, const InputDigests& inputs, FileDigests& files);

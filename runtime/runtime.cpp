@@ -7,6 +7,7 @@
 #include <chrono>
 #include <mutex>
 
+#include "pcflow/graph/path_identity.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/runtime/disk_cache.hpp"
 #include "pcflow/runtime/file_digests.hpp"
@@ -167,7 +168,9 @@ struct Runtime::Run {
     if (!keepAny) state.outputs.reset();
   }
 
-  // A cached sink counts only while the files it wrote are still there, unchanged.
+  // A cached sink counts only while the files it wrote are still there,
+  // unchanged. Its key holds the absolute paths it writes, so these are the
+  // files this run would write.
   bool filesIntact(const CachedOutputs& outputs) {
     for (const auto& file : outputs.files) {
       const auto digest = files.of(file.path);
@@ -223,6 +226,7 @@ struct Runtime::Run {
     if (cacheable) {
       if (auto hit = runtime.memory_.find(record.key); hit && filesIntact(*hit)) {
         record.outcome = NodeOutcome::memoryHit;
+        replayWarnings(state, *hit);
         finish(state, std::move(hit), started);
         return;
       }
@@ -232,6 +236,7 @@ struct Runtime::Run {
           auto hit = std::make_shared<const CachedOutputs>(std::move(*loaded));
           runtime.memory_.insert(record.key, hit);
           record.outcome = NodeOutcome::diskHit;
+          replayWarnings(state, *hit);
           finish(state, std::move(hit), started);
           return;
         }
@@ -242,6 +247,7 @@ struct Runtime::Run {
     if (options.progress) options.progress->nodeStarted(node.id, spec.type());
     Hooks hooks(*this, state);
     NodeContext context(node.id, spec, node.params, std::move(inputValues), hooks);
+    const std::size_t warningsBefore = record.warnings.size();  // the cache's own come first
     tbb::this_task_arena::isolate([&] { node.type->run(context); });
     if (shouldStop() && runtime.cancelRequested_.load()) throw Cancelled();
 
@@ -258,12 +264,14 @@ struct Runtime::Run {
             throw std::logic_error("output '" + port.name + "' lacks the column '" + column + "' it promises");
       outputs->digests[port.name] = value->second.digest();
     }
-    for (const auto& path : context.filesWritten()) {
-      const auto digest = files.of(path);
-      if (!digest) throw std::runtime_error("the written file '" + path.string() + "' cannot be read back");
-      outputs->files.push_back({std::filesystem::absolute(path), std::filesystem::file_size(path), *digest});
-    }
+    for (const auto& file : context.filesWritten())
+      outputs->files.push_back({absoluteNormalPath(file.path), file.size, Digest{file.contentHash}});
     outputs->notes = context.notes();
+    {
+      std::lock_guard lock(state.mutex);
+      outputs->warnings.assign(record.warnings.begin() + static_cast<std::ptrdiff_t>(warningsBefore),
+                               record.warnings.end());
+    }
     record.outcome = cacheable ? NodeOutcome::computed : NodeOutcome::uncached;
     if (cacheable) {
       runtime.memory_.insert(record.key, outputs);
@@ -276,6 +284,15 @@ struct Runtime::Run {
       }
     }
     finish(state, std::move(outputs), started);
+  }
+
+  // A hit's warnings, marked: the problem they report is in the cached result.
+  void replayWarnings(State& state, const CachedOutputs& outputs) {
+    for (const auto& warning : outputs.warnings) {
+      const std::string message = "(cached) " + warning;
+      state.record.warnings.push_back(message);
+      if (options.progress) options.progress->warning(state.node->id, message);
+    }
   }
 
   void finish(State& state, std::shared_ptr<const CachedOutputs> outputs, Clock::time_point started) {

@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <xxhash.h>
 
 #include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <new>
 #include <ostream>
 #include <stdexcept>
 #include <streambuf>
@@ -20,13 +22,24 @@ namespace {
 
 // A stream buffer over a POSIX file descriptor. std::ofstream would hide the
 // descriptor (needed for fsync) and the errno of a failed write (needed to
-// say "No space left on device"); this keeps both.
+// say "No space left on device"); this keeps both. It hashes what reaches
+// the file, so the committed file's digest needs no second read.
 class DescriptorBuffer : public std::streambuf {
  public:
-  explicit DescriptorBuffer(int descriptor) : descriptor_(descriptor) {
+  explicit DescriptorBuffer(int descriptor) : descriptor_(descriptor), hash_(XXH3_createState()) {
+    if (!hash_) throw std::bad_alloc();
+    XXH3_128bits_reset(hash_.get());
     setp(buffer_.data(), buffer_.data() + buffer_.size());
   }
   int error() const { return error_; }
+  std::uintmax_t written() const { return written_; }
+  std::array<std::uint8_t, 16> contentHash() const {
+    XXH128_canonical_t canonical;
+    XXH128_canonicalFromHash(&canonical, XXH3_128bits_digest(hash_.get()));
+    std::array<std::uint8_t, 16> bytes;
+    std::memcpy(bytes.data(), canonical.digest, bytes.size());
+    return bytes;
+  }
 
  protected:
   int_type overflow(int_type ch) override {
@@ -63,14 +76,21 @@ class DescriptorBuffer : public std::streambuf {
         error_ = errno;
         return false;
       }
+      XXH3_128bits_update(hash_.get(), data, static_cast<std::size_t>(written));
+      written_ += static_cast<std::uintmax_t>(written);
       data += written;
       count -= static_cast<std::size_t>(written);
     }
     return true;
   }
 
+  struct HashDeleter {
+    void operator()(XXH3_state_t* state) const { XXH3_freeState(state); }
+  };
   int descriptor_;
   int error_ = 0;  // errno of the first failed write
+  std::uintmax_t written_ = 0;
+  std::unique_ptr<XXH3_state_t, HashDeleter> hash_;
   std::array<char, std::size_t{1} << 16> buffer_{};
 };
 
@@ -140,7 +160,7 @@ AtomicFile::~AtomicFile() {
 
 std::ostream& AtomicFile::stream() { return *impl_->stream; }
 
-void AtomicFile::commit() {
+CommittedFile AtomicFile::commit() {
   Impl& impl = *impl_;
   if (impl.committed) throw std::logic_error("AtomicFile::commit called twice");
   if (impl.descriptor < 0) cannotWrite(impl.finalPath, "an earlier commit failed");
@@ -165,6 +185,7 @@ void AtomicFile::commit() {
     ::fsync(folderDescriptor);
     ::close(folderDescriptor);
   }
+  return {impl.finalPath, impl.buffer->written(), impl.buffer->contentHash()};
 }
 
 const std::filesystem::path& AtomicFile::path() const { return impl_->finalPath; }

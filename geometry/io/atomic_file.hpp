@@ -1,10 +1,22 @@
 // A file that appears under its final name complete or not at all.
 #pragma once
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
 
 namespace pcflow {
+
+// What commit() put under the final name, hashed as the bytes were written:
+// reading the file back afterwards could see another process's bytes.
+struct CommittedFile {
+  std::filesystem::path path;  // the final name, as given
+  std::uintmax_t size = 0;
+  // XXH3-128 of the bytes in canonical (big-endian) order, the bytes of a
+  // pcflow::Digest of the same content
+  std::array<std::uint8_t, 16> contentHash{};
+};
 
 // Writes go to a temporary file next to the final one (same folder, so the
 // rename cannot cross file systems), named .NAME.tmp-PID-COUNTER. commit()
@@ -23,7 +35,7 @@ class AtomicFile {
   std::ostream& stream();
   // FormatError "cannot write 'PATH': <strerror>" on any failure (a write
   // error such as a full disk, fsync, rename); the temp file is then removed.
-  void commit();
+  CommittedFile commit();
 
   const std::filesystem::path& path() const;      // the final name
   const std::filesystem::path& tempPath() const;  // where the bytes are until commit()

@@ -66,7 +66,7 @@ bool encode(png_structp png, png_infop info, const RgbImage& image, png_bytepp r
 
 }  // namespace
 
-void writePng(const RgbImage& image, const std::filesystem::path& file) {
+CommittedFile writePng(const RgbImage& image, const std::filesystem::path& file) {
   if (image.width < 1 || image.height < 1)
     throw FormatError(file.string(), "cannot write '" + file.string() + "': the image is empty (" +
                                          std::to_string(image.width) + " x " +
@@ -93,7 +93,7 @@ void writePng(const RgbImage& image, const std::filesystem::path& file) {
   if (!encoded && context.streamFailed) output.commit();
   if (!encoded)
     throw FormatError(file.string(), "cannot write '" + file.string() + "': libpng: " + context.message);
-  output.commit();
+  return output.commit();
 }
 
 RgbImage readPng(const std::filesystem::path& file) {

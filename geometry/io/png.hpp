@@ -2,6 +2,7 @@
 #pragma once
 #include <filesystem>
 
+#include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/geometry/render/image.hpp"
 
 namespace pcflow {
@@ -12,8 +13,8 @@ namespace pcflow {
 // chunks, so the same image gives the same file (for one libpng and zlib
 // build). FormatError "cannot write 'PATH': ..." when the folder is missing or
 // not writable or a write fails, and for an empty image (PNG needs at least
-// 1 × 1).
-void writePng(const RgbImage& image, const std::filesystem::path& file);
+// 1 × 1). Returns what was committed (size and content hash).
+CommittedFile writePng(const RgbImage& image, const std::filesystem::path& file);
 
 // Reads any PNG (grey, palette, 16-bit, with alpha, interlaced) as 8-bit
 // sRGB RGB, composited onto white where it has transparency.

@@ -9,7 +9,7 @@
 
 namespace pcflow {
 
-void writePoints(const PointTable& table, const std::filesystem::path& file, PointFormat format) {
+CommittedFile writePoints(const PointTable& table, const std::filesystem::path& file, PointFormat format) {
   AtomicFile output(file);
   switch (format) {
     case PointFormat::ply:
@@ -22,7 +22,7 @@ void writePoints(const PointTable& table, const std::filesystem::path& file, Poi
       writeXyz(table, output.stream(), file.string());
       break;
   }
-  output.commit();
+  return output.commit();
 }
 
 void appendDecimal(std::string& out, double value) {

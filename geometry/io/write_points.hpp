@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/geometry/io/point_table.hpp"
 
 namespace pcflow {
@@ -11,8 +12,9 @@ namespace pcflow {
 enum class PointFormat { ply, ply_ascii, xyz };
 
 // Writes through AtomicFile: on any failure (FormatError "cannot write
-// 'path': ...") the final name keeps whatever it held before.
-void writePoints(const PointTable& table, const std::filesystem::path& file,
+// 'path': ...") the final name keeps whatever it held before. Returns what
+// was committed (size and content hash, for the cache's record).
+CommittedFile writePoints(const PointTable& table, const std::filesystem::path& file,
                  PointFormat format = PointFormat::ply);
 
 // Appends the shortest decimal form that reads back as exactly `value`

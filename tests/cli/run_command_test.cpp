@@ -147,3 +147,52 @@ TEST_CASE("Ctrl-C cancels cleanly: exit 130, no output under its final name", "[
   CHECK_FALSE(std::filesystem::exists(work / "out/demo/normals.ply"));
   CHECK_FALSE(std::filesystem::exists(work / "out/demo/errors.md"));
 }
+
+namespace {
+
+// A sampled cloud saved as XYZ under a relative path; XYZ drops Sample's
+// ground-truth columns, which WritePoints warns about.
+const char* kSaveRelative = R"(pcflow: 1
+nodes:
+  sample: { type: Sample, params: { shape: sphere, n: 200, seed: 1 } }
+  save: { type: WritePoints, in: { points: sample }, params: { path: out/points.xyz } }
+)";
+
+}  // namespace
+
+TEST_CASE("a cached sink run from another folder writes its file there", "[cli]") {
+  pcflow::test::TempDir work;
+  std::filesystem::create_directories(work / "A");
+  std::filesystem::create_directories(work / "B");
+  pcflow::test::writeFile(work / "p.yaml", kSaveRelative);
+  const std::vector<std::string> run{"run", (work / "p.yaml").string(), "--cache-dir", (work / "cache").string(), "--explain"};
+  REQUIRE(runCli(run, {.cwd = work / "A"}).exitCode == 0);
+  REQUIRE(std::filesystem::exists(work / "A/out/points.xyz"));
+
+  const auto fromB = runCli(run, {.cwd = work / "B"});
+  INFO(fromB.out << fromB.err);
+  REQUIRE(fromB.exitCode == 0);
+  CHECK(explainOutcomes(fromB.out).at("sample") == "hit (disk)");
+  CHECK(explainOutcomes(fromB.out).at("save") == "miss");
+  CHECK(pcflow::test::readFile(work / "B/out/points.xyz") == pcflow::test::readFile(work / "A/out/points.xyz"));
+
+  CHECK(explainOutcomes(runCli(run, {.cwd = work / "A"}).out).at("save") == "hit (disk)");
+}
+
+TEST_CASE("a rerun served from the cache shows the warnings of the first run, marked cached", "[cli]") {
+  pcflow::test::TempDir work;
+  pcflow::test::writeFile(work / "p.yaml", kSaveRelative);
+  const std::vector<std::string> run{"run", "p.yaml", "--cache-dir", (work / "cache").string()};
+  const std::string warning = "warning: save: XYZ keeps positions and normals only";
+  const auto first = runCli(run, {.cwd = work.path()});
+  REQUIRE(first.exitCode == 0);
+  CHECK_THAT(first.err, Catch::Contains(warning));
+  for (const char* progress : {"auto", "none"}) {
+    INFO(progress);
+    auto rerun = run;
+    rerun.insert(rerun.end(), {"--progress", progress});
+    const auto cached = runCli(rerun, {.cwd = work.path()});
+    REQUIRE(cached.exitCode == 0);
+    CHECK_THAT(cached.err, Catch::Contains("warning: save: (cached) XYZ keeps positions and normals only"));
+  }
+}

@@ -12,6 +12,7 @@
 #include "graph/graph_test_nodes.hpp"
 #include "pcflow/graph/pipeline.hpp"
 #include "pcflow/nodes/builtin.hpp"
+#include "support/files.hpp"
 
 using namespace pcflow;
 using pcflow::graph_test::loadErrors;
@@ -863,6 +864,57 @@ TEST_CASE("loader: files are named in errors and name the pipeline", "[graph]") 
     CHECK(error.diagnostics().front().message == "cannot read the pipeline file");
   }
   std::filesystem::remove_all(folder);
+}
+
+// ---- files written and read ---------------------------------------------------
+
+namespace {
+
+// The 1-based column where `value` starts on `line`.
+int columnOf(const std::string& line, const std::string& value) {
+  return static_cast<int>(line.find(value)) + 1;
+}
+
+}  // namespace
+
+TEST_CASE("loader: two nodes writing one file is an error naming both places", "[graph]") {
+  // The same file spelled two ways: paths are compared absolute and normal.
+  test::TempDir folder;
+  const std::string file = (folder / "out.ply").string();
+  const std::string sameFile = (folder.path() / "." / "out.ply").string();
+  const std::string first = "  first: { type: WritePoints, in: { points: cloud }, params: { path: " + file + " } }";
+  const std::string second = "  second: { type: WritePoints, in: { points: cloud }, params: { path: " + sameFile + " } }";
+  const Diagnostic error = onlyError(
+      yaml({"pcflow: 1", "nodes:", "  cloud: { type: Sample, params: { shape: sphere, n: 100 } }", first, second}),
+      builtins());
+  checkAt(error, 5, columnOf(second, sameFile));
+  CHECK(error.message == "node 'second' writes '" + sameFile + "', which node 'first' also writes (<string>:4:" +
+                             std::to_string(columnOf(first, file)) + ")");
+  CHECK_THAT(error.hint, Catch::Contains("one would overwrite the other's output"));
+
+  SECTION("distinct files are fine") {
+    const std::string other = "  second: { type: WritePoints, in: { points: cloud }, params: { path: " +
+                              (folder / "other.ply").string() + " } }";
+    CHECK(loadErrors(yaml({"pcflow: 1", "nodes:", "  cloud: { type: Sample, params: { shape: sphere, n: 100 } }",
+                           first, other}),
+                     builtins())
+              .empty());
+  }
+}
+
+TEST_CASE("loader: reading a file another node writes, with no wires between them, is an error", "[graph]") {
+  test::TempDir folder;
+  const std::string file = (folder / "columns.txt").string();
+  test::writeFile(file, "1\n");  // an input must exist when the pipeline loads
+  const std::string save = "  save: { type: WritePoints, in: { points: cloud }, params: { path: " + file + ", format: xyz } }";
+  const std::string attach =
+      "  attach: { type: AttachColumns, in: { points: cloud }, params: { path: " + file + ", columns: [w] } }";
+  const Diagnostic error = onlyError(
+      yaml({"pcflow: 1", "nodes:", "  cloud: { type: Sample, params: { shape: sphere, n: 100 } }", save, attach}),
+      builtins());
+  checkAt(error, 5, columnOf(attach, file));
+  CHECK(error.message == "node 'attach' reads '" + file + "', which node 'save' writes (<string>:4:" +
+                             std::to_string(columnOf(save, file)) + "), but no wires lead from 'save' to it");
 }
 
 TEST_CASE("loader: the built-in nodes load a realistic pipeline", "[graph]") {

@@ -4,9 +4,13 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <mutex>
 #include <thread>
+#include <utility>
 
+#include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/builtin.hpp"
 #include "pcflow/runtime/disk_cache.hpp"
 #include "pcflow/runtime/runtime.hpp"
 #include "support/test_nodes.hpp"
@@ -285,4 +289,108 @@ TEST_CASE("keep() decides which outputs survive the run", "[runtime]") {
   REQUIRE(result.ok());
   CHECK(result.hasOutput("merge", "points"));
   CHECK_FALSE(result.hasOutput("offset", "points"));
+}
+
+namespace {
+
+// Built-in nodes plus:
+//   Warns           source of one point; warns "first", "second", "third"
+//   WriteTampered   sink: writes "written" to `path` through AtomicFile, then
+//                   something else overwrites it with "tampered"
+const Registry& sideEffectRegistry() {
+  static const Registry types = [] {
+    Registry built;
+    registerBuiltinNodes(built);
+    built.add(NodeSpec("Warns", "test: warns thrice").output("points", typeOf<PointCloud>()), [](NodeContext& context) {
+      for (const char* warning : {"first", "second", "third"}) context.warn(warning);
+      context.set("points", PointCloud(std::vector<Vec3>{{0, 0, 0}}));
+    });
+    built.add(NodeSpec("WriteTampered", "test: a written file changed behind the node's back")
+                  .param(Param::outputPath("path")),
+              [](NodeContext& context) {
+                AtomicFile file(context.text("path"));
+                file.stream() << "written";
+                context.wrote(file.commit());
+                test::writeFile(context.text("path"), "tampered");
+              });
+    return built;
+  }();
+  return types;
+}
+
+class WarningLog final : public ProgressListener {
+ public:
+  void warning(const std::string& id, const std::string& message) override {
+    std::lock_guard lock(mutex_);
+    lines_.push_back(id + ": " + message);
+  }
+  std::vector<std::string> take() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(lines_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::string> lines_;
+};
+
+}  // namespace
+
+TEST_CASE("a cache hit replays the node's warnings, marked as cached", "[runtime]") {
+  test::TempDir cache;
+  const Pipeline pipeline = loadPipelineText("pcflow: 1\nnodes:\n  warns: { type: Warns }\n", sideEffectRegistry());
+  const std::vector<std::string> cached{"(cached) first", "(cached) second", "(cached) third"};
+  WarningLog log;
+  Runtime runtime(sideEffectRegistry(), {.cacheDir = cache.path()});
+  const RunResult first = runtime.run(pipeline, {.progress = &log});
+  CHECK(first.record("warns").warnings == std::vector<std::string>{"first", "second", "third"});
+  CHECK(log.take() == std::vector<std::string>{"warns: first", "warns: second", "warns: third"});
+
+  const RunResult fromMemory = runtime.run(pipeline, {.progress = &log});
+  CHECK(fromMemory.record("warns").outcome == NodeOutcome::memoryHit);
+  CHECK(fromMemory.record("warns").warnings == cached);
+  CHECK(log.take() == std::vector<std::string>{"warns: (cached) first", "warns: (cached) second", "warns: (cached) third"});
+
+  Runtime fresh(sideEffectRegistry(), {.cacheDir = cache.path()});
+  const RunResult fromDisk = fresh.run(pipeline, {.progress = &log});
+  CHECK(fromDisk.record("warns").outcome == NodeOutcome::diskHit);
+  CHECK(fromDisk.record("warns").warnings == cached);
+  CHECK(log.take().size() == 3);
+}
+
+TEST_CASE("a sink's record holds the digest of the bytes it wrote, not of what the file holds later", "[runtime]") {
+  test::TempDir folder;
+  const Pipeline pipeline = loadPipelineText(
+      "pcflow: 1\nnodes:\n  save: { type: WriteTampered, params: { path: " + (folder / "out.txt").string() + " } }\n",
+      sideEffectRegistry());
+  Runtime runtime(sideEffectRegistry());
+  CHECK(runtime.run(pipeline).record("save").outcome == NodeOutcome::computed);
+  // the file no longer holds what the sink wrote: the sink is not a hit
+  CHECK(runtime.run(pipeline).record("save").outcome == NodeOutcome::computed);
+}
+
+TEST_CASE("an input file edited in place, same size, mtime restored, is read again", "[runtime]") {
+  test::TempDir folder, cache;
+  const std::filesystem::path file = folder / "points.xyz";
+  test::writeFile(file, "0 0 0\n1 0 0\n");
+  const auto old = std::filesystem::last_write_time(file) - std::chrono::hours(1);
+  std::filesystem::last_write_time(file, old);
+  // past the tick of that change, so the file's first hash is trusted
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const Pipeline pipeline =
+      loadPipelineText("pcflow: 1\nnodes:\n  raw: { type: ReadPoints, params: { path: " + file.string() + " } }\n",
+                       testRegistry());
+  {
+    Runtime runtime(testRegistry(), {.cacheDir = cache.path()});
+    REQUIRE(runtime.run(pipeline).output("raw").as<PointCloud>().positions()[1].x() == 1);
+  }
+  {
+    std::fstream edit(file, std::ios::in | std::ios::out | std::ios::binary);
+    edit << "0 0 0\n2 0 0\n";
+  }
+  std::filesystem::last_write_time(file, old);  // `touch -r`
+  Runtime runtime(testRegistry(), {.cacheDir = cache.path()});
+  const RunResult result = runtime.run(pipeline);
+  CHECK(result.record("raw").outcome == NodeOutcome::computed);
+  CHECK(result.output("raw").as<PointCloud>().positions()[1].x() == 2);
 }
