@@ -9,7 +9,7 @@
 
 namespace pcflow {
 
-void writePoints(const PointsView& points, const std::filesystem::path& file, PointFormat format) {
+CommittedFile writePoints(const PointsView& points, const std::filesystem::path& file, PointFormat format) {
   AtomicFile output(file);
   switch (format) {
     case PointFormat::ply:
@@ -22,7 +22,7 @@ void writePoints(const PointsView& points, const std::filesystem::path& file, Po
       writeXyz(points, output.stream(), file.string());
       break;
   }
-  output.commit();
+  return output.commit();
 }
 
 void appendDecimal(std::string& out, double value) {
