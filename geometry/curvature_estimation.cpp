@@ -24,6 +24,7 @@
 #include "pcflow/geometry/kd_tree.hpp"
 #include "pcflow/geometry/neighborhood_weights.hpp"
 #include "pcflow/geometry/parallel.hpp"
+#include "pcflow/geometry/progress_batch.hpp"
 
 namespace pcflow {
 
@@ -387,20 +388,23 @@ CurvatureEstimates estimateCurvature(Positions points, std::span<const Vec3> nor
     throw std::invalid_argument("curvature: the jet degree must be 1 to 4, got " + std::to_string(options.degree));
   if (options.method == CurvatureMethod::waveJets && options.degree < 2)
     throw std::invalid_argument("curvature: WaveJets reads order-2 coefficients: its degree must be 2 to 4");
-  for (Index j : neighbors.indices)
-    if (j >= n) throw std::invalid_argument("curvature: neighbor index " + std::to_string(j) + " out of range");
+  ProgressBatch checking(progress);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (Index j : neighbors.of(i))
+      if (j >= n) throw std::invalid_argument("curvature: neighbor index " + std::to_string(j) + " out of range");
+    checking.step();
+  }
+  checking.finish();
 
   CurvatureEstimates out;
   out.normal.resize(n);
-  out.kmin.resize(n);
-  out.kmax.resize(n);
-  out.meanCurvature.resize(n);
-  out.gaussCurvature.resize(n);
+  for (std::vector<double>* values : {&out.kmin, &out.kmax, &out.meanCurvature, &out.gaussCurvature})
+    resizeChecked(*values, n, progress);
   out.dmin.resize(n);
   out.dmax.resize(n);
   out.status.resize(n);
   std::optional<KdTree> tree;
-  if (options.mlsIterations > 0) tree.emplace(points);
+  if (options.mlsIterations > 0) tree.emplace(points, KdTree::defaultLeafSize, progress);
   parallelFor(
       n,
       [&](std::size_t i) {

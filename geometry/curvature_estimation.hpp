@@ -114,7 +114,9 @@ struct CurvatureEstimates {
 
 // One estimate per point from its neighbor list (used as is). `normals` is
 // empty or one oriented unit normal per point. Parallel, bit-identical at any
-// thread count. std::invalid_argument when the lists or normals do not match
+// thread count. Progress counts points, n in all (the index check and, with
+// mls_iterations, the tree's build only check for cancellation).
+// std::invalid_argument when the lists or normals do not match
 // the cloud, the method needs normals that are missing, or an option is out
 // of range.
 CurvatureEstimates estimateCurvature(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "pcflow/geometry/parallel.hpp"
+#include "pcflow/geometry/progress_batch.hpp"
 
 namespace pcflow {
 namespace {
@@ -37,14 +39,32 @@ inline double admitting(double sqDist) {
   return sqDist + sqDist * 1e-12 + std::numeric_limits<double>::denorm_min();
 }
 
+// The build's chance to cancel. nanoflann reads coordinates through
+// kdtree_get_pt only while it builds (the queries go through SqEuclidean),
+// and a build reads each point about 3 log2(n / leaf) times, so a call every
+// 2^20 reads is one every few milliseconds, without a count of the build's
+// items.
+struct BuildCheck {
+  const ProgressFn& progress;
+  std::size_t reads = 0;
+  static constexpr std::size_t readsPerCall = std::size_t{1} << 20;
+  void read() {
+    if (++reads % readsPerCall == 0) progress(0);
+  }
+};
+
 // The cloud as nanoflann sees it. Built on the input order, then switched to
 // a copy in leaf order (see Impl) so that a leaf's points are contiguous.
 struct CloudAdaptor {
   const Vec3* data = nullptr;
   std::size_t count = 0;
+  BuildCheck* build = nullptr;  // while building, when someone listens
 
   std::size_t kdtree_get_point_count() const { return count; }
-  double kdtree_get_pt(Index idx, int dim) const { return data[idx][dim]; }
+  double kdtree_get_pt(Index idx, int dim) const {
+    if (build) build->read();
+    return data[idx][dim];
+  }
   template <class BoundingBox>
   bool kdtree_get_bbox(BoundingBox&) const { return false; }
 };
@@ -170,7 +190,7 @@ struct KdTree::Impl {
   std::vector<Index> leafOrder;
   std::unique_ptr<NanoflannTree> tree;
 
-  Impl(Positions cloud, std::size_t leafSize) : points(cloud) {
+  Impl(Positions cloud, std::size_t leafSize, const ProgressFn& progress) : points(cloud) {
     if (cloud.size() >= static_cast<std::size_t>(noIndex))
       throw std::length_error("KdTree: " + std::to_string(cloud.size()) +
                               " points exceed the 32-bit index range");
@@ -180,8 +200,11 @@ struct KdTree::Impl {
                                     " has a non-finite coordinate; remove such points first");
     adaptor.data = cloud.data();
     adaptor.count = cloud.size();
+    std::optional<BuildCheck> check;
+    if (progress) adaptor.build = &check.emplace(BuildCheck{progress});
     tree = std::make_unique<NanoflannTree>(
         3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(std::max<std::size_t>(leafSize, 1)));
+    adaptor.build = nullptr;
     leafOrder = tree->vAcc;
     leafPoints.resize(cloud.size());
     for (std::size_t slot = 0; slot < leafOrder.size(); ++slot) {
@@ -211,8 +234,8 @@ struct KdTree::Impl {
   }
 };
 
-KdTree::KdTree(Positions points, std::size_t leafSize)
-    : impl_(std::make_unique<Impl>(points, leafSize)) {}
+KdTree::KdTree(Positions points, std::size_t leafSize, const ProgressFn& progress)
+    : impl_(std::make_unique<Impl>(points, leafSize, progress)) {}
 KdTree::~KdTree() = default;
 KdTree::KdTree(KdTree&&) noexcept = default;
 KdTree& KdTree::operator=(KdTree&&) noexcept = default;
@@ -279,13 +302,13 @@ NeighborLists knnAll(Positions points, const KnnOptions& options, const Progress
                                 std::to_string(k + 1) +
                                 " points (k neighbors plus the point itself); the cloud has " +
                                 std::to_string(n));
-  const KdTree tree(points);
+  const KdTree tree(points, KdTree::defaultLeafSize, progress);
   const KdTree::Impl& impl = *tree.impl_;
   NeighborLists lists;
-  lists.offsets.resize(n + 1);
+  resizeChecked(lists.offsets, n + 1, progress);
   for (std::size_t i = 0; i <= n; ++i) lists.offsets[i] = i * k;
-  lists.indices.resize(n * k);
-  lists.sqDistances.resize(n * k);
+  resizeChecked(lists.indices, n * k, progress);
+  resizeChecked(lists.sqDistances, n * k, progress);
   const std::span<const Index> order = tree.leafOrder();
   parallelFor(
       n,
@@ -305,7 +328,7 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
   checkRadius(radius);
   const double sqRadius = radius * radius;
   const std::size_t n = points.size();
-  const KdTree tree(points);
+  const KdTree tree(points, KdTree::defaultLeafSize, progress);
   const KdTree::Impl& impl = *tree.impl_;
   const std::span<const Index> order = tree.leafOrder();
 
@@ -318,8 +341,9 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
     std::vector<double> sqDistances;
   };
   std::vector<Block> blocks(blockCount);
-  std::vector<std::size_t> counts(n);
-  std::vector<std::size_t> starts(n);  // position of point i's list in its block
+  std::vector<std::size_t> counts, starts;  // starts: position of point i's list in its block
+  resizeChecked(counts, n, progress);
+  resizeChecked(starts, n, progress);
   parallelFor(
       blockCount,
       [&](std::size_t b) {
@@ -357,20 +381,23 @@ NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbor
       {}, 1);
 
   NeighborLists lists;
-  lists.offsets.resize(n + 1);
-  lists.offsets[0] = 0;
+  resizeChecked(lists.offsets, n + 1, progress);
   for (std::size_t i = 0; i < n; ++i) lists.offsets[i + 1] = lists.offsets[i] + counts[i];
-  lists.indices.resize(lists.offsets[n]);
-  lists.sqDistances.resize(lists.offsets[n]);
-  std::vector<std::size_t> blockOf(n);
+  resizeChecked(lists.indices, lists.offsets[n], progress);
+  resizeChecked(lists.sqDistances, lists.offsets[n], progress);
+  std::vector<std::size_t> blockOf;
+  resizeChecked(blockOf, n, progress);
   for (std::size_t slot = 0; slot < n; ++slot) blockOf[order[slot]] = slot / blockSize;
-  parallelFor(n, [&](std::size_t i) {
-    const Block& block = blocks[blockOf[i]];
-    std::copy_n(block.indices.begin() + static_cast<std::ptrdiff_t>(starts[i]), counts[i],
-                lists.indices.begin() + static_cast<std::ptrdiff_t>(lists.offsets[i]));
-    std::copy_n(block.sqDistances.begin() + static_cast<std::ptrdiff_t>(starts[i]), counts[i],
-                lists.sqDistances.begin() + static_cast<std::ptrdiff_t>(lists.offsets[i]));
-  });
+  parallelFor(
+      n,
+      [&](std::size_t i) {
+        const Block& block = blocks[blockOf[i]];
+        std::copy_n(block.indices.begin() + static_cast<std::ptrdiff_t>(starts[i]), counts[i],
+                    lists.indices.begin() + static_cast<std::ptrdiff_t>(lists.offsets[i]));
+        std::copy_n(block.sqDistances.begin() + static_cast<std::ptrdiff_t>(starts[i]), counts[i],
+                    lists.sqDistances.begin() + static_cast<std::ptrdiff_t>(lists.offsets[i]));
+      },
+      cancellationOnly(progress), 65536);
   return lists;
 }
 

@@ -31,13 +31,15 @@ struct KnnOptions {
   bool includeSelf = true;
 };
 
-// The k nearest neighbors of every point, in parallel. Progress counts points.
+// The k nearest neighbors of every point, in parallel. Progress counts points
+// (n in all); the tree's build only checks for cancellation (see KdTree).
 // std::invalid_argument for a non-finite point, as KdTree.
 NeighborLists knnAll(Positions points, const KnnOptions& options, const ProgressFn& progress = {});
 
 // Every point within `radius` (squared distance <= radius^2) of every point,
 // in parallel; each list keeps only its `maxNeighbors` nearest when that is
 // not 0. With includeSelf the point itself is in its list (at distance 0).
+// Progress counts points, n in all, as knnAll.
 // std::invalid_argument if radius is not a positive finite number.
 NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbors = 0,
                         bool includeSelf = true, const ProgressFn& progress = {});
@@ -58,8 +60,10 @@ class KdTree {
   // Builds the tree. `points` is borrowed: it must outlive the tree and not
   // change. std::invalid_argument if a coordinate is NaN or infinite (such a
   // point has no neighbors to speak of); at most 2^32 - 2 points (Index is
-  // 32 bits, noIndex is reserved), std::length_error beyond.
-  explicit KdTree(Positions points, std::size_t leafSize = defaultLeafSize);
+  // 32 bits, noIndex is reserved), std::length_error beyond. `progress` is
+  // called with 0 items every few milliseconds of the build, a chance to
+  // cancel (building 10^7 points takes seconds).
+  explicit KdTree(Positions points, std::size_t leafSize = defaultLeafSize, const ProgressFn& progress = {});
   ~KdTree();
   KdTree(KdTree&&) noexcept;
   KdTree& operator=(KdTree&&) noexcept;

@@ -9,48 +9,73 @@
 #include <tuple>
 #include <utility>
 
+#include "pcflow/geometry/progress_batch.hpp"
+
 namespace pcflow {
 
 namespace {
 
 // The lists reversed: point i's in-neighbors, the points whose lists hold
 // i. With the lists themselves (the out-neighbors) they give the symmetric
-// graph the tree grows on, without a second copy of the out-edges.
-NeighborLists reversedLists(const NeighborLists& neighbors) {
+// graph the tree grows on, without a second copy of the out-edges. Two
+// passes over the lists, point by point: the first (counting, and checking
+// every index) only gives the chance to cancel, the second reports its
+// points, n in all.
+NeighborLists reversedLists(const NeighborLists& neighbors, const ProgressFn& progress) {
   const std::size_t n = neighbors.size();
   NeighborLists reversed;
-  reversed.offsets.assign(n + 1, 0);
-  for (Index i : neighbors.indices) ++reversed.offsets[i + 1];
+  resizeChecked(reversed.offsets, n + 1, progress, std::size_t{0});
+  ProgressBatch counting(progress);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (Index i : neighbors.of(j)) {
+      if (i >= n) throw std::invalid_argument("orientByMst: neighbor index " + std::to_string(i) + " out of range");
+      ++reversed.offsets[i + 1];
+    }
+    counting.step();
+  }
+  counting.finish();
   for (std::size_t i = 0; i < n; ++i) reversed.offsets[i + 1] += reversed.offsets[i];
-  reversed.indices.resize(neighbors.indices.size());
-  std::vector<std::size_t> fill(reversed.offsets.begin(), reversed.offsets.end() - 1);
-  for (std::size_t j = 0; j < n; ++j)
+  resizeChecked(reversed.indices, neighbors.indices.size(), progress);
+  std::vector<std::size_t> fill;
+  appendChecked(fill, std::span<const std::size_t>(reversed.offsets).first(n), progress);
+  ProgressBatch filling(progress);
+  for (std::size_t j = 0; j < n; ++j) {
     for (Index i : neighbors.of(j)) reversed.indices[fill[i]++] = static_cast<Index>(j);
+    filling.add();
+  }
+  filling.finish();
   return reversed;
+}
+
+// (z, index) descending: the order in which components are seeded.
+bool higher(Positions points, Index a, Index b) {
+  return points[a].z() > points[b].z() || (points[a].z() == points[b].z() && a < b);
 }
 
 }  // namespace
 
 Orientation orientByMst(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,
-                        std::optional<std::size_t> seed) {
+                        std::optional<std::size_t> seed, const ProgressFn& progress) {
   const std::size_t n = points.size();
   if (normals.size() != n || neighbors.size() != n)
     throw std::invalid_argument("orientByMst: " + std::to_string(n) + " points, " + std::to_string(normals.size()) +
                                 " normals and " + std::to_string(neighbors.size()) + " neighbor lists");
-  for (Index j : neighbors.indices)
-    if (j >= n) throw std::invalid_argument("orientByMst: neighbor index " + std::to_string(j) + " out of range");
   if (seed && (*seed >= n || !isUsableNormal(normals[*seed])))
     throw std::invalid_argument("orientByMst: seed " + std::to_string(*seed) + " is not a point with a normal");
 
   Orientation result;
-  result.normals.assign(normals.begin(), normals.end());
-  const NeighborLists incoming = reversedLists(neighbors);
-  std::vector<char> done(n, 0);
+  appendChecked(result.normals, normals, progress);
+  const NeighborLists incoming = reversedLists(neighbors, progress);
+  std::vector<char> done;
+  resizeChecked(done, n, progress, char{0});
   for (std::size_t i = 0; i < n; ++i)
     if (!isUsableNormal(normals[i])) {
       done[i] = 1;
       ++result.unoriented;
     }
+  // the tree's phase counts every point once: these now, the others as they join a tree
+  ProgressBatch settled(progress);
+  settled.add(result.unoriented);
 
   // (cost, point, parent): the cheapest edge into the tree first; ties by point
   // index, then parent. An edge is queued only if it beats the best edge
@@ -59,10 +84,12 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
   // 200k noisy torus points (k = 16, KNN included) 0.91 s against 1.79 s.
   using Edge = std::tuple<double, Index, Index>;
   std::priority_queue<Edge, std::vector<Edge>, std::greater<>> frontier;
-  std::vector<std::pair<double, Index>> best(n, {std::numeric_limits<double>::infinity(), 0});
+  std::vector<std::pair<double, Index>> best;
+  resizeChecked(best, n, progress, std::pair<double, Index>(std::numeric_limits<double>::infinity(), 0));
   auto grow = [&](std::size_t root) {
     ++result.components;
     done[root] = 1;
+    settled.add();
     // Unusable points are `done` from the start and the point itself is
     // done when it pushes, so neither is ever queued. The order in which
     // edges are offered does not matter: each is judged against best[to]
@@ -84,13 +111,17 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
     while (!frontier.empty()) {
       const auto [cost, point, parent] = frontier.top();
       frontier.pop();
-      if (done[point]) continue;
+      if (done[point]) {
+        settled.step();
+        continue;
+      }
       done[point] = 1;
       if (result.normals[point].dot(result.normals[parent]) < 0) {
         result.normals[point] = -result.normals[point];
         ++result.flipped;
       }
       push(point);
+      settled.add();
     }
   };
   auto turnUp = [&](std::size_t root) {
@@ -99,18 +130,34 @@ Orientation orientByMst(Positions points, std::span<const Vec3> normals, const N
       ++result.flipped;
     }
   };
-  if (seed) grow(*seed);
-  // every other component from its highest point (ties: the lowest index)
-  std::vector<Index> byHeight(n);
-  for (std::size_t i = 0; i < n; ++i) byHeight[i] = static_cast<Index>(i);
-  std::sort(byHeight.begin(), byHeight.end(), [&](Index a, Index b) {
-    return points[a].z() > points[b].z() || (points[a].z() == points[b].z() && a < b);
-  });
-  for (Index top : byHeight)
-    if (!done[top]) {
-      turnUp(top);
-      grow(top);
+  // Each further component from its highest point (ties: the lowest index).
+  // The seeds are the points left untouched taken in that order; a tree
+  // only ever marks points, so sorting just the points left after the first
+  // tree picks the same seeds as sorting them all, and the first tree
+  // (without a given seed) starts from the highest point of all.
+  if (seed) {
+    grow(*seed);
+  } else {
+    std::optional<Index> top;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!done[i] && (!top || higher(points, static_cast<Index>(i), *top))) top = static_cast<Index>(i);
+    if (top) {
+      turnUp(*top);
+      grow(*top);
     }
+  }
+  std::vector<Index> left;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!done[i]) left.push_back(static_cast<Index>(i));
+  std::size_t comparisons = 0;
+  std::sort(left.begin(), left.end(),
+            checkedLess(progress, comparisons, [&](Index a, Index b) { return higher(points, a, b); }));
+  for (Index root : left)
+    if (!done[root]) {
+      turnUp(root);
+      grow(root);
+    }
+  settled.finish();
   return result;
 }
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "pcflow/geometry/neighbor_lists.hpp"
+#include "pcflow/geometry/progress.hpp"
 #include "pcflow/geometry/types.hpp"
 
 namespace pcflow {
@@ -37,9 +38,12 @@ struct Orientation {
 };
 
 // std::invalid_argument when the sizes disagree, a neighbor index is out of
-// range, or the seed is not a point with a usable normal.
+// range, or the seed is not a point with a usable normal. Serial. Progress
+// counts 2n items (orientByMstWork): n as the symmetric graph is built, then
+// n as the trees take in the points (the points without a normal at once).
 Orientation orientByMst(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,
-                        std::optional<std::size_t> seed = {});
+                        std::optional<std::size_t> seed = {}, const ProgressFn& progress = {});
+inline std::size_t orientByMstWork(std::size_t pointCount) { return 2 * pointCount; }
 
 Orientation orientTowardViewpoint(Positions points, std::span<const Vec3> normals, const Vec3& viewpoint);
 

@@ -12,7 +12,7 @@ std::vector<Vec3> projectionFilter(Positions points, double radius, std::size_t 
   for (std::size_t step = 0; step < iterations; ++step) {
     // Each ball is searched, fitted and dropped: no step holds all the
     // balls at once (at 128 neighbors that would be 1.5 kB a point).
-    const KdTree tree(current);
+    const KdTree tree(current, KdTree::defaultLeafSize, progress);
     const std::span<const Index> order = tree.leafOrder();
     std::vector<Vec3> next(current.size());
     parallelFor(current.size(), [&](std::size_t slot) {
@@ -27,9 +27,8 @@ std::vector<Vec3> projectionFilter(Positions points, double radius, std::size_t 
       if (fit.finalize() == FitStatus::undefined) return;
       // Digne Thm 2: the projection onto the regression plane
       next[i] -= (current[i] - fit.centroid()).dot(fit.normal()) * fit.normal();
-    });
+    }, progress);
     current = std::move(next);
-    if (progress) progress(1);
   }
   return current;
 }

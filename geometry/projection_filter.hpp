@@ -18,7 +18,8 @@ namespace pcflow {
 // neighbors are collinear, stays where it is for that step. Parallel and
 // deterministic. std::invalid_argument for a radius that is not positive and
 // finite, or a non-finite point.
-// maxNeighbors > 0: each ball keeps only its nearest that many.
+// maxNeighbors > 0: each ball keeps only its nearest that many. Progress
+// counts points, n per step (iterations * n in all).
 std::vector<Vec3> projectionFilter(Positions points, double radius, std::size_t iterations,
                                    std::size_t maxNeighbors = 0, const ProgressFn& progress = {});
 

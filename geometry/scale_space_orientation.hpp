@@ -39,6 +39,13 @@ struct ScaleSpaceOptions {
 };
 
 // std::invalid_argument for sizes that disagree or options out of range.
-Orientation orientByScaleSpace(Positions points, std::span<const Vec3> normals, const ScaleSpaceOptions& options);
+// Progress counts (iterations + 3) n items (orientByScaleSpaceWork): n for
+// each projection step, for the balls, for their normals, and for the
+// propagation (steps 3-4: each point as it is oriented, the rest at the end).
+Orientation orientByScaleSpace(Positions points, std::span<const Vec3> normals, const ScaleSpaceOptions& options,
+                               const ProgressFn& progress = {});
+inline std::size_t orientByScaleSpaceWork(std::size_t pointCount, const ScaleSpaceOptions& options) {
+  return (options.iterations + 3) * pointCount;
+}
 
 }  // namespace pcflow

@@ -92,11 +92,13 @@ static void runCurvatureEstimator(NodeContext& context) {
     if (options.radius == 0)
       throw std::runtime_error("without a `neighbors` input the neighborhoods are balls of `radius`: set radius "
                                "(a length, or `N spacing`), or wire KNN or RadiusGraph into `neighbors`");
-    balls = radiusAll(cloud.positions(), options.radius);
+    balls = radiusAll(cloud.positions(), options.radius, 0, true, context.progress(cloud.size(), 0, 0.5));
   }
   const NeighborLists& neighbors = context.has("neighbors") ? context.in<Neighbors>("neighbors") : balls;
   const std::span<const Vec3> normals = cloud.has("normal") ? cloud.vectors("normal") : std::span<const Vec3>();
-  CurvatureEstimates e = estimateCurvature(cloud.positions(), normals, neighbors, options, context.progress(cloud.size()));
+  // the estimates take the progress line's second half when the balls took its first
+  CurvatureEstimates e = estimateCurvature(cloud.positions(), normals, neighbors, options,
+                                           context.progress(cloud.size(), context.has("neighbors") ? 0 : 0.5, 1));
 
   std::vector<double> status(e.status.size());
   std::size_t undefined = 0;

@@ -47,17 +47,19 @@ static void runOrientNormals(NodeContext& context) {
       throw std::invalid_argument("method mst needs the `neighbors` input (a KNN of the points, say)");
     const std::int64_t seed = context.integer("seed");
     oriented = orientByMst(cloud.positions(), normals, context.in<Neighbors>("neighbors"),
-                           seed < 0 ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(seed)));
+                           seed < 0 ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(seed)),
+                           context.progress(orientByMstWork(cloud.size())));
     context.note("components", std::to_string(oriented.components));
   } else if (context.text("method") == "scale_space") {
     const double radius = resolveLength(context, "radius", cloud, [&] {
       return radiusForNeighbors(estimateSpacing(cloud.positions()), 60);
     });
-    oriented = orientByScaleSpace(cloud.positions(), normals,
-                                  {.radius = radius,
-                                   .iterations = context.count("iterations"),
-                                   .threshold = context.real("t"),
-                                   .alpha = context.real("alpha")});
+    const ScaleSpaceOptions options{.radius = radius,
+                                    .iterations = context.count("iterations"),
+                                    .threshold = context.real("t"),
+                                    .alpha = context.real("alpha")};
+    oriented = orientByScaleSpace(cloud.positions(), normals, options,
+                                  context.progress(orientByScaleSpaceWork(cloud.size(), options)));
     context.note("components", std::to_string(oriented.components));
   } else {
     const std::vector<double>& v = context.reals("viewpoint");

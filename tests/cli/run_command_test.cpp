@@ -147,3 +147,32 @@ TEST_CASE("Ctrl-C cancels cleanly: exit 130, no output under its final name", "[
   CHECK_FALSE(std::filesystem::exists(work / "out/demo/normals.ply"));
   CHECK_FALSE(std::filesystem::exists(work / "out/demo/errors.md"));
 }
+
+TEST_CASE("Ctrl-C during a long serial node stops it within half a second", "[cli]") {
+  pcflow::test::TempDir work;
+  // Each node runs for seconds at these sizes on two cores (OrientNormals'
+  // tree, CurvatureEstimator's ball search with no neighbors wired), and is
+  // interrupted as it starts. Radius 0.0094: about 20 torus points a ball.
+  const std::map<std::string, std::string> pipelines = {
+      {"orient",
+       "pcflow: 1\nnodes:\n"
+       "  sample: { type: Sample, params: { shape: torus, n: 600000, seed: 1 } }\n"
+       "  knn: { type: KNN, in: { points: sample }, params: { k: 16 } }\n"
+       "  pca: { type: PCAFrame, in: { points: sample, neighbors: knn } }\n"
+       "  orient: { type: OrientNormals, in: { points: pca.points, neighbors: knn }, params: { method: mst } }\n"},
+      {"curvature",
+       "pcflow: 1\nnodes:\n"
+       "  sample: { type: Sample, params: { shape: torus, n: 1000000, seed: 1 } }\n"
+       "  curvature: { type: CurvatureEstimator, in: { points: sample }, params: { method: PCA, radius: 0.0094 } }\n"}};
+  for (const auto& [node, text] : pipelines) {
+    INFO(node);
+    pcflow::test::writeFile(work / (node + ".yaml"), text);
+    const auto result =
+        runCli({"run", (work / (node + ".yaml")).string(), "--no-cache", "--progress", "json"},
+               {.cwd = work.path(), .interruptWhenErrorContains = R"("event":"node_started","node":")" + node + "\""});
+    INFO(result.err);
+    CHECK(result.exitCode == 130);
+    REQUIRE(result.exitAfterInterrupt);
+    CHECK(result.exitAfterInterrupt->count() < 500);
+  }
+}

@@ -34,6 +34,7 @@ CliResult runCli(const std::vector<std::string>& args, const CliOptions& options
     ::execv(program.c_str(), argv.data());
     _exit(127);
   }
+  std::optional<std::chrono::steady_clock::time_point> interrupted;
   if (options.interruptAfter || options.interruptWhenErrorContains) {
     const auto start = std::chrono::steady_clock::now();
     while (options.interruptWhenErrorContains &&
@@ -42,10 +43,14 @@ CliResult runCli(const std::vector<std::string>& args, const CliOptions& options
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (options.interruptAfter) std::this_thread::sleep_for(*options.interruptAfter);
     ::kill(child, SIGINT);
+    interrupted = std::chrono::steady_clock::now();
   }
   int status = 0;
   ::waitpid(child, &status, 0);
   CliResult result;
+  if (interrupted)
+    result.exitAfterInterrupt =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - *interrupted);
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   result.out = readFile(outFile);
   result.err = readFile(errFile);

@@ -13,6 +13,8 @@ namespace pcflow::test {
 struct CliResult {
   int exitCode = -1;  // the exit status, or 128 + signal
   std::string out, err;
+  // From the SIGINT to the exit, when one was sent.
+  std::optional<std::chrono::milliseconds> exitAfterInterrupt{};
 };
 
 struct CliOptions {
