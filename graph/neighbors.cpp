@@ -16,7 +16,8 @@ Digest digestValue(const Neighbors& neighbors) {
   hasher.text("Neighbors")
       .array(std::span<const std::size_t>(neighbors.offsets))
       .array(std::span<const Index>(neighbors.indices))
-      .array(std::span<const double>(neighbors.sqDistances));
+      .array(std::span<const double>(neighbors.sqDistances))
+      .digest(neighbors.positions);
   return hasher.finish();
 }
 
@@ -24,6 +25,7 @@ void serializeValue(const Neighbors& neighbors, ByteWriter& out) {
   out.array(std::span<const std::size_t>(neighbors.offsets));
   out.array(std::span<const Index>(neighbors.indices));
   out.array(std::span<const double>(neighbors.sqDistances));
+  out.put(neighbors.positions.bytes);
 }
 
 std::shared_ptr<const void> deserializeValue(TypeTag<Neighbors>, ByteReader& in) {
@@ -31,6 +33,7 @@ std::shared_ptr<const void> deserializeValue(TypeTag<Neighbors>, ByteReader& in)
   neighbors->offsets = in.array<std::size_t>();
   neighbors->indices = in.array<Index>();
   neighbors->sqDistances = in.array<double>();
+  neighbors->positions.bytes = in.get<decltype(Digest::bytes)>();
   const auto& offsets = neighbors->offsets;
   // Default-constructed lists (no offsets at all) serialize too, so they
   // must read back rather than count as corrupt.
@@ -64,6 +67,8 @@ nlohmann::json summarizeValue(const Neighbors& neighbors) {
           {"mean_distance", meanDistance}};
 }
 
+// The positions digest is left out: it identifies positions bit for bit, and a
+// snapshot accepts positions within its tolerance.
 CompareReport compareValues(const Neighbors& expected, const Neighbors& actual, const CompareTolerance& tolerance) {
   CompareReport report;
   if (expected.offsets != actual.offsets) {

@@ -1,11 +1,19 @@
-// Neighbors: CSR adjacency (geometry/neighbor_lists.hpp) as a graph value.
+// Neighbors: CSR adjacency (geometry/neighbor_lists.hpp) as a graph value,
+// tied to the cloud it was built on.
 #pragma once
 #include "pcflow/geometry/neighbor_lists.hpp"
 #include "pcflow/graph/type_info.hpp"
 
 namespace pcflow {
 
-using Neighbors = NeighborLists;
+// Lists whose indices and distances only mean something on the positions
+// they were searched in: `positions` is that cloud's
+// PointCloud::positionsDigest(), which consumers check against their own
+// `points` input (nodes/neighbor_check.hpp). Algorithms take the
+// NeighborLists base.
+struct Neighbors : NeighborLists {
+  Digest positions{};  // all zero: built on no known cloud
+};
 
 template <>
 const TypeInfo& typeOf<Neighbors>();

@@ -5,8 +5,14 @@
 namespace pcflow {
 
 NodeContext::NodeContext(std::string nodeId, const NodeSpec& spec, const ParamValues& params,
-                         std::map<std::string, std::vector<Value>, std::less<>> inputs, NodeHooks& hooks)
-    : nodeId_(std::move(nodeId)), spec_(spec), params_(params), inputs_(std::move(inputs)), hooks_(hooks) {}
+                         std::map<std::string, std::vector<Value>, std::less<>> inputs, NodeHooks& hooks,
+                         Producers producers)
+    : nodeId_(std::move(nodeId)),
+      spec_(spec),
+      params_(params),
+      inputs_(std::move(inputs)),
+      hooks_(hooks),
+      producers_(std::move(producers)) {}
 
 bool NodeContext::has(std::string_view port) const {
   auto found = inputs_.find(port);
@@ -24,6 +30,11 @@ const Value& NodeContext::input(std::string_view port) const {
   const auto& values = inputs(port);
   if (values.empty()) throw std::logic_error("input '" + std::string(port) + "' is not wired");
   return values.front();
+}
+
+const PortSpec* NodeContext::producer(std::string_view port, std::size_t wire) const {
+  auto found = producers_.find(port);
+  return found == producers_.end() || wire >= found->second.size() ? nullptr : found->second[wire];
 }
 
 bool NodeContext::hasParam(std::string_view name) const { return params_.find(name) != params_.end(); }

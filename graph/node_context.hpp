@@ -32,8 +32,13 @@ class NodeHooks {
 
 class NodeContext {
  public:
+  // Per input port, one entry a wire: the output port that produced the
+  // value (nullptr for a value the host bound, which no node produced).
+  using Producers = std::map<std::string, std::vector<const PortSpec*>, std::less<>>;
+
   NodeContext(std::string nodeId, const NodeSpec& spec, const ParamValues& params,
-              std::map<std::string, std::vector<Value>, std::less<>> inputs, NodeHooks& hooks);
+              std::map<std::string, std::vector<Value>, std::less<>> inputs, NodeHooks& hooks,
+              Producers producers = {});
 
   const std::string& nodeId() const { return nodeId_; }
   const NodeSpec& spec() const { return spec_; }
@@ -50,6 +55,10 @@ class NodeContext {
   std::shared_ptr<const T> shared(std::string_view port) const {
     return input(port).share<T>();
   }
+  // The schema of the output wired into `port` (its `wire`-th wire): the
+  // columns it declares it adds and their roles. nullptr for a bound value,
+  // or when the runtime did not say.
+  const PortSpec* producer(std::string_view port, std::size_t wire = 0) const;
 
   // ---- parameters, typed by the schema (the loader checked kinds and ranges)
   bool hasParam(std::string_view name) const;  // set, or defaulted
@@ -97,6 +106,7 @@ class NodeContext {
   const ParamValues& params_;
   std::map<std::string, std::vector<Value>, std::less<>> inputs_;
   NodeHooks& hooks_;
+  Producers producers_;
   std::map<std::string, Value, std::less<>> outputs_;
   std::vector<std::pair<std::string, std::string>> notes_;
   std::vector<std::filesystem::path> files_;

@@ -24,8 +24,24 @@ NodeSpec& NodeSpec::input(std::string name, const TypeInfo& type, PortOptions op
   return *this;
 }
 
+const std::string* PortSpec::statusOf(std::string_view column) const {
+  for (const auto& role : options.status)
+    if (std::find(role.of.begin(), role.of.end(), column) != role.of.end()) return &role.column;
+  return nullptr;
+}
+
 NodeSpec& NodeSpec::output(std::string name, const TypeInfo& type, PortOptions options) {
   if (findOutput(name)) throw std::logic_error(type_ + ": duplicate output '" + name + "'");
+  // a status role speaks of columns this output writes
+  const auto& adds = options.adds;
+  for (const auto& role : options.status) {
+    std::vector<std::string> named = role.of;
+    named.push_back(role.column);
+    for (const auto& column : named)
+      if (std::find(adds.begin(), adds.end(), column) == adds.end())
+        throw std::logic_error(type_ + ": output '" + name + "' declares a status role for column '" + column +
+                               "', which it does not add");
+  }
   outputs_.push_back({std::move(name), &type, std::move(options)});
   return *this;
 }

@@ -11,12 +11,23 @@
 
 namespace pcflow {
 
+// A column of an output that grades other columns of the same output point by
+// point: 0 stable, 1 unstable, 2 undefined (docs/attributes.md). Declared by
+// the producer, so a consumer (Compare) finds the status of an estimate
+// without knowing which node made it.
+struct StatusRole {
+  std::string column;             // the status column, e.g. frame_status
+  std::vector<std::string> of{};  // the columns it grades, e.g. normal
+};
+
 struct PortOptions {
   std::vector<std::string> needs{};  // PointCloud columns the input must carry
   // Columns needed under some parameters only (CurvatureEstimator's methods
   // that read oriented normals), checked at load time like `needs`.
   std::function<std::vector<std::string>(const ParamValues&)> needsFor{};
-  std::vector<std::string> adds{};   // PointCloud columns the output adds
+  std::vector<std::string> adds{};   // PointCloud columns the output adds (or rewrites)
+  // Status columns among `adds`, and the columns of `adds` each grades.
+  std::vector<StatusRole> status{};
   // The input whose columns flow through to this output. Empty: the input of
   // the same name, when there is one of type PointCloud.
   std::string passes{};
@@ -31,6 +42,8 @@ struct PortSpec {
   PortOptions options;
 
   std::string typeName() const { return std::string(type->name()); }
+  // The status column this output declares for `column`; nullptr when none.
+  const std::string* statusOf(std::string_view column) const;
 };
 
 // Columns an output will carry, computed before anything runs from the

@@ -82,6 +82,11 @@ class PointCloud {
   bool empty() const { return positions_->empty(); }
   Positions positions() const { return *positions_; }
   const std::shared_ptr<const std::vector<Vec3>>& sharedPositions() const { return positions_; }
+  // XXH3-128 of the positions buffer: what neighbor lists record of the
+  // cloud they were built on. Hashed on first use and kept beside the shared
+  // positions, so every cloud sharing them (a cloud with a column added)
+  // answers again for free. Thread-safe.
+  Digest positionsDigest() const;
 
   // Columns, sorted by name.
   const std::vector<Column>& columns() const { return columns_; }
@@ -100,7 +105,13 @@ class PointCloud {
   PointCloud withPositions(std::vector<Vec3> positions) const;
 
  private:
+  struct PositionsDigest {
+    std::once_flag computed;
+    Digest value;
+  };
   std::shared_ptr<const std::vector<Vec3>> positions_;
+  // always set, and replaced together with positions_
+  std::shared_ptr<PositionsDigest> positionsDigest_ = std::make_shared<PositionsDigest>();
   std::vector<Column> columns_;
 };
 

@@ -11,10 +11,19 @@ std::string defaultText(const Param& param) {
   return param.required() ? "(required)" : "(unset)";
 }
 
+// "`frame_status` grades `normal`, `surface_variation`", in `quote` marks.
+std::string statusText(const StatusRole& role, const char* quote) {
+  std::string text = quote + role.column + quote + " grades ";
+  for (std::size_t i = 0; i < role.of.size(); ++i) text += (i ? ", " : "") + (quote + role.of[i] + quote);
+  return text;
+}
+
 nlohmann::json portJson(const PortSpec& port) {
   nlohmann::json json{{"name", port.name}, {"type", port.typeName()}};
   if (!port.options.needs.empty()) json["needs_columns"] = port.options.needs;
   if (!port.options.adds.empty()) json["adds_columns"] = port.options.adds;
+  for (const auto& role : port.options.status)
+    json["status_columns"].push_back({{"column", role.column}, {"of", role.of}});
   if (port.options.optional) json["optional"] = true;
   if (port.options.multiple) json["multiple"] = true;
   if (!port.options.doc.empty()) json["doc"] = port.options.doc;
@@ -61,6 +70,7 @@ void nodeSectionMarkdown(const NodeSpec& spec, int headingLevel, std::ostream& o
         out << " — adds";
         for (const auto& c : port.options.adds) out << " `" << c << "`";
       }
+      for (const auto& role : port.options.status) out << " (" << statusText(role, "`") << ")";
       if (!port.options.doc.empty()) out << ": " << port.options.doc;
       out << "\n";
     }
@@ -126,6 +136,7 @@ std::string describeText(const NodeSpec& spec) {
         for (std::size_t i = 0; i < port.options.adds.size(); ++i) out << (i ? ", " : "") << port.options.adds[i];
         out << "]";
       }
+      for (const auto& role : port.options.status) out << " (" << statusText(role, "") << ")";
       if (!port.options.doc.empty()) out << ": " << port.options.doc;
       out << "\n";
     }

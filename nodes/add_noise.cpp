@@ -1,5 +1,5 @@
 // AddNoise: the survey's perturbation models (§6.2) — position noise, normal
-// noise, normal flips, outliers. Ground-truth columns are left untouched.
+// noise, normal flips, outliers. The ground truth (`truth.*`) is left untouched.
 #include "pcflow/geometry/noise.hpp"
 
 #include "pcflow/graph/point_cloud.hpp"
@@ -25,8 +25,9 @@ static NodeSpec addNoiseSpec() {
       .param(Param::length("outlier_sigma", LengthUnit::diagonal).def("0.05").min(0).doc(
           "standard deviation of the extra displacement of outliers; a bare number is a fraction of the diagonal"))
       .param(Param::integer("seed").def(0).min(0).doc("random seed"))
-      .doc("Only the positions and the `normal` column change; every other column (the ground truth of "
-           "Sample) keeps describing the unperturbed point, so Compare can measure against it.");
+      .doc("Only the positions and the `normal` column change; every other column, `truth.normal` and the "
+           "rest of Sample's `truth.*` among them, keeps describing the unperturbed point, so Compare can "
+           "measure against it.");
 }
 
 static void runAddNoise(NodeContext& context) {

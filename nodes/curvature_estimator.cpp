@@ -7,6 +7,7 @@
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/fit_columns.hpp"
 #include "pcflow/nodes/lengths.hpp"
+#include "pcflow/nodes/neighbor_check.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
 namespace pcflow::nodes {
@@ -34,11 +35,13 @@ static NodeSpec curvatureEstimatorSpec() {
                      "UnorientedSphere (any sign); when present, every estimate takes the sign of the point's own normal"})
       .input("neighbors", typeOf<Neighbors>(),
              {.optional = true,
-              .doc = "each point's neighborhood (KNN or RadiusGraph); unwired: the ball of `radius` around each point "
+              .doc = "each point's neighborhood (KNN or RadiusGraph of `points`); unwired: the ball of `radius` around each point "
                      "(survey §6.4), which `radius` must then give"})
       .output("points", typeOf<PointCloud>(),
               {.adds = {"normal", "kmin", "kmax", "mean_curvature", "gauss_curvature", "dmin", "dmax",
                         "curvature_status"},
+               .status = {{.column = "curvature_status",
+                           .of = {"kmin", "kmax", "mean_curvature", "gauss_curvature", "dmin", "dmax", "normal"}}},
                .doc = "NaN where a method does not estimate a quantity or the fit is undefined; status 0 stable / "
                       "1 unstable / 2 undefined"})
       .param(Param::choice("method", methodChoices()).def("Jet").doc(
@@ -89,7 +92,8 @@ static void runCurvatureEstimator(NodeContext& context) {
                                "(a length, or `N spacing`), or wire KNN or RadiusGraph into `neighbors`");
     balls = radiusAll(cloud.positions(), options.radius);
   }
-  const NeighborLists& neighbors = context.has("neighbors") ? context.in<Neighbors>("neighbors") : balls;
+  const NeighborLists& neighbors =
+      context.has("neighbors") ? static_cast<const NeighborLists&>(neighborsOf(context, cloud)) : balls;
   const std::span<const Vec3> normals = cloud.has("normal") ? cloud.vectors("normal") : std::span<const Vec3>();
   CurvatureEstimates e = estimateCurvature(cloud.positions(), normals, neighbors, options, context.progress(cloud.size()));
 

@@ -10,9 +10,10 @@ namespace pcflow::nodes {
 static NodeSpec knnSpec() {
   return NodeSpec("KNN", "The k nearest neighbors of every point")
       .category("neighborhoods")
-      .version(1)
+      .version(2)
       .input("points", typeOf<PointCloud>())
-      .output("neighbors", typeOf<Neighbors>(), {.doc = "each point's k neighbors, nearest first (ties by index)"})
+      .output("neighbors", typeOf<Neighbors>(),
+              {.doc = "each point's k neighbors, nearest first (ties by index), tied to these points"})
       .param(Param::integer("k").def(16).min(1).max(100000).doc("neighbors per point; must be smaller than the cloud"))
       .param(Param::boolean("include_self").def(true).doc(
           "count the point itself as its first neighbor, as CGAL, PCL and Open3D do"));
@@ -23,7 +24,8 @@ static void runKnn(NodeContext& context) {
   KnnOptions options;
   options.k = context.count("k");
   options.includeSelf = context.boolean("include_self");
-  context.set("neighbors", knnAll(cloud.positions(), options, context.progress(cloud.size())));
+  context.set("neighbors", Neighbors{knnAll(cloud.positions(), options, context.progress(cloud.size())),
+                                     cloud.positionsDigest()});
 }
 
 void addKnn(Registry& registry) { registry.add(knnSpec(), runKnn); }

@@ -7,6 +7,7 @@
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/lengths.hpp"
+#include "pcflow/nodes/neighbor_check.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
 namespace pcflow::nodes {
@@ -16,8 +17,10 @@ static NodeSpec orientNormalsSpec() {
       .category("frames")
       .version(1)
       .input("points", typeOf<PointCloud>(), {.needs = {"normal"}})
-      .input("neighbors", typeOf<Neighbors>(), {.optional = true, .doc = "mst: the graph the tree grows on (e.g. KNN k = 16)"})
-      .output("points", typeOf<PointCloud>(), {.doc = "the cloud with its `normal` signs made consistent"})
+      .input("neighbors", typeOf<Neighbors>(),
+             {.optional = true, .doc = "mst: the graph the tree grows on, built on `points` (e.g. KNN k = 16)"})
+      .output("points", typeOf<PointCloud>(),
+              {.adds = {"normal"}, .doc = "the cloud with its `normal` signs made consistent"})
       .param(Param::choice("method", {"mst", "viewpoint", "scale_space"}).def("mst").doc(
           "mst: Hoppe et al. 1992, a minimum spanning tree with edge cost 1 - |n_i . n_j|; viewpoint: each normal "
           "turned toward `viewpoint`; scale_space: Digne et al. Algorithms 1-2, propagation on a copy smoothed by "
@@ -46,7 +49,7 @@ static void runOrientNormals(NodeContext& context) {
     if (!context.has("neighbors"))
       throw std::invalid_argument("method mst needs the `neighbors` input (a KNN of the points, say)");
     const std::int64_t seed = context.integer("seed");
-    oriented = orientByMst(cloud.positions(), normals, context.in<Neighbors>("neighbors"),
+    oriented = orientByMst(cloud.positions(), normals, neighborsOf(context, cloud),
                            seed < 0 ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(seed)));
     context.note("components", std::to_string(oriented.components));
   } else if (context.text("method") == "scale_space") {

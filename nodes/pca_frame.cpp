@@ -7,6 +7,7 @@
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/fit_columns.hpp"
 #include "pcflow/nodes/lengths.hpp"
+#include "pcflow/nodes/neighbor_check.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
 namespace pcflow::nodes {
@@ -16,9 +17,10 @@ static NodeSpec pcaFrameSpec() {
       .category("frames")
       .version(1)
       .input("points", typeOf<PointCloud>())
-      .input("neighbors", typeOf<Neighbors>())
+      .input("neighbors", typeOf<Neighbors>(), {.doc = "built on `points` (KNN or RadiusGraph of the same cloud)"})
       .output("points", typeOf<PointCloud>(),
               {.adds = {"normal", "surface_variation", "frame_status"},
+               .status = {{.column = "frame_status", .of = {"normal", "surface_variation"}}},
                .doc = "unoriented unit normal (zero where undefined), λ0/(λ0+λ1+λ2), status 0 stable / 1 unstable / 2 undefined"})
       .output("frames", typeOf<Frames>(), {.doc = "centroid, normal, tangents and eigenvalues per point"})
       .param(Param::choice("kernel", kernelChoices()).def("constant").doc("weight of a neighbor at distance d: Ω(d / radius)"))
@@ -31,10 +33,7 @@ static NodeSpec pcaFrameSpec() {
 
 static void runPcaFrame(NodeContext& context) {
   const PointCloud& cloud = context.in<PointCloud>("points");
-  const Neighbors& neighbors = context.in<Neighbors>("neighbors");
-  if (neighbors.size() != cloud.size())
-    throw std::runtime_error("the neighbor lists are for " + std::to_string(neighbors.size()) +
-                             " points; the cloud has " + std::to_string(cloud.size()));
+  const Neighbors& neighbors = neighborsOf(context, cloud);
   PcaFrameOptions options;
   options.kernel = parseKernel(context.text("kernel"));
   // auto: radius 0, which pcaFrames reads as each neighborhood's farthest neighbor

@@ -15,9 +15,10 @@ namespace pcflow::nodes {
 static NodeSpec radiusGraphSpec() {
   return NodeSpec("RadiusGraph", "Every point's neighbors within a radius: a ball, or grown along the surface")
       .category("neighborhoods")
-      .version(1)
+      .version(2)
       .input("points", typeOf<PointCloud>())
-      .output("neighbors", typeOf<Neighbors>(), {.doc = "each point's neighbors, nearest first (ties by index)"})
+      .output("neighbors", typeOf<Neighbors>(),
+              {.doc = "each point's neighbors, nearest first (ties by index), tied to these points"})
       .param(Param::length("radius").above(0).allowAuto("the radius holding about `target_neighbors` points: "
                                                         "spacing * sqrt(target_neighbors / pi)")
                  .def("auto")
@@ -58,7 +59,7 @@ static void runRadiusGraph(NodeContext& context) {
     std::snprintf(text, sizeof text, "%.1f", static_cast<double>(total) / static_cast<double>(cloud.size()));
     context.note("mean neighbors", text);
   }
-  context.set("neighbors", std::move(lists));
+  context.set("neighbors", Neighbors{std::move(lists), cloud.positionsDigest()});
 }
 
 void addRadiusGraph(Registry& registry) { registry.add(radiusGraphSpec(), runRadiusGraph); }

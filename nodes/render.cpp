@@ -26,7 +26,8 @@ static NodeSpec renderSpec() {
       .param(Param::outputPath("path").doc("the PNG to write; its folder is created"))
       .param(Param::text("color").def("none").doc(
           "a column of `points` (or `NAME[i]`, one component of it): a scalar through `colormap` with a colorbar; `normal` (any other 3-vector) as a "
-          "normal map, flipped toward the viewer (PCA normals have no sign); `color`/`rgb` as is. none: grey, shaded by the normals when there are some"))
+          "normal map, flipped toward the viewer (PCA normals have no sign); `color`/`rgb` as is; ground truth by its "
+          "own name (`truth.kmax`), never in place of a missing estimate. none: grey, shaded by the normals when there are some"))
       .param(Param::choice("colormap", {"viridis", "coolwarm", "gray"}).def("viridis").doc("for scalar colours"))
       .param(Param::reals("range").size(2).preset("auto", {}).def("auto").doc(
           "[lo, hi] of the colormap; auto: the 1st to 99th percentile of the finite values"))
@@ -82,6 +83,19 @@ void setSplatRadius(NodeContext& context, const PointCloud& cloud, PointStyle& s
     style.radiusPixels = 2;
     context.warn(std::string("splat: auto drew 4-pixel disks: ") + e.what());
   }
+}
+
+// A `color` naming a column the points lack while their ground truth has it
+// (Sample's `truth.kmax` for `kmax`): the truth is drawn only when asked for
+// by its own name, so a picture labelled `kmax` is always an estimate.
+void refuseTruthInPlaceOfEstimate(const PointCloud& cloud, const std::string& colorColumn) {
+  const std::size_t open = colorColumn.rfind('[');
+  const std::string column =
+      open != std::string::npos && colorColumn.back() == ']' ? colorColumn.substr(0, open) : colorColumn;
+  if (cloud.has(colorColumn) || cloud.has(column) || !cloud.has("truth." + column)) return;
+  throw std::invalid_argument("color: the points have no column '" + column + "', only its ground truth 'truth." +
+                              column + "' (exact values, not an estimate); write `color: truth." + colorColumn +
+                              "` to draw the truth");
 }
 
 // `NAME[i]`: component i of a vector column, as a scalar; nullopt when the
@@ -154,6 +168,7 @@ static void runRender(NodeContext& context) {
   if (colorColumn != "none") {
     if (!cloud) throw std::invalid_argument("color: '" + colorColumn + "' names a column of `points`, which is not wired");
     const Vec3 towardsViewer = -viewBasis(options.view).forward;
+    refuseTruthInPlaceOfEstimate(*cloud, colorColumn);
     if (const auto component = columnComponent(*cloud, colorColumn))
       colors = attributeColors(colorColumn, 1, *component, colorizeOptions(context));
     else {

@@ -1,4 +1,5 @@
-// Sample: analytic shapes sampled uniformly by area, with exact ground truth.
+// Sample: analytic shapes sampled uniformly by area, with exact ground truth
+// in the `truth.*` columns (docs/attributes.md), apart from any estimate.
 #include "pcflow/geometry/shapes.hpp"
 
 #include "pcflow/graph/point_cloud.hpp"
@@ -16,10 +17,12 @@ static NodeSpec sampleSpec() {
   const SampleOptions defaults;
   return NodeSpec("Sample", "Points sampled uniformly by area on an analytic shape, with exact ground truth")
       .category("sources")
-      .version(1)
+      .version(2)
       .output("points", typeOf<PointCloud>(),
-              {.adds = {"normal", "kmin", "kmax", "mean_curvature", "gauss_curvature", "dmin", "dmax"},
-               .doc = "positions with their exact normal, principal curvatures and directions"})
+              {.adds = {"normal", "truth.normal", "truth.kmin", "truth.kmax", "truth.mean_curvature",
+                        "truth.gauss_curvature", "truth.dmin", "truth.dmax"},
+               .doc = "positions with their exact normal, principal curvatures and directions as `truth.*`, and "
+                      "the exact normal again as `normal`, input data for the nodes that read normals"})
       .param(Param::choice("shape", shapeChoices()).def("sphere").doc(
           "sphere, torus (axis z), ellipsoid, or a height field on [-1,1]^2: plane z = 0, wave1 z = 0.2 cos 5x, "
           "wave2 z = 0.2 cos 5x cos 5y, sharp z = -exp(-(x-0.1)^2/0.01) - exp(-(x+0.1)^2/0.01), paraboloid "
@@ -35,7 +38,10 @@ static NodeSpec sampleSpec() {
                  .doc("ellipsoid semi-axes a, b, c along x, y, z"))
       .doc("Closed shapes have outward normals, height fields the normal pointing to +z. Curvature is "
            "positive where the surface bends away from the normal (a sphere of radius R: kmin = kmax = 1/R); "
-           "kmin <= kmax, mean_curvature = (kmin + kmax)/2, gauss_curvature = kmin kmax.");
+           "kmin <= kmax, mean_curvature = (kmin + kmax)/2, gauss_curvature = kmin kmax. The exact values are "
+           "named `truth.X`, so they flow through estimators without passing for their estimates: Compare "
+           "reads them as the truth of `X`, Render draws them when asked for `truth.X`. `normal` is the "
+           "exact normal as a scanner would give it (AddNoise perturbs it, `truth.normal` stays exact).");
 }
 
 static void runSample(NodeContext& context) {
@@ -50,13 +56,15 @@ static void runSample(NodeContext& context) {
   options.semiAxes = Vec3(axes[0], axes[1], axes[2]);
   SampledShape shape = sampleShape(options, context.progress(options.count));
   PointCloud cloud(std::move(shape.positions));
-  cloud = cloud.with(Column::vectors("normal", std::move(shape.normal)))
-              .with(Column::vectors("dmin", std::move(shape.dmin)))
-              .with(Column::vectors("dmax", std::move(shape.dmax)))
-              .with(Column::scalars("kmin", std::move(shape.kmin)))
-              .with(Column::scalars("kmax", std::move(shape.kmax)))
-              .with(Column::scalars("mean_curvature", std::move(shape.meanCurvature)))
-              .with(Column::scalars("gauss_curvature", std::move(shape.gaussCurvature)));
+  const Column normal = Column::vectors("truth.normal", std::move(shape.normal));
+  cloud = cloud.with(normal)
+              .with(normal.renamed("normal"))  // one buffer, two roles
+              .with(Column::vectors("truth.dmin", std::move(shape.dmin)))
+              .with(Column::vectors("truth.dmax", std::move(shape.dmax)))
+              .with(Column::scalars("truth.kmin", std::move(shape.kmin)))
+              .with(Column::scalars("truth.kmax", std::move(shape.kmax)))
+              .with(Column::scalars("truth.mean_curvature", std::move(shape.meanCurvature)))
+              .with(Column::scalars("truth.gauss_curvature", std::move(shape.gaussCurvature)));
   context.set("points", std::move(cloud));
 }
 

@@ -22,10 +22,10 @@ nodes:
   pca:
     type: PCAFrame
     in: { points: noisy, neighbors: knn }
+  # Compare scores what PCAFrame adds (normal) against Sample's truth.normal
   errors:
     type: Compare
     in: { estimate: pca.points, truth: sample }
-    params: { columns: [normal] }
   table:
     type: WriteTable
     in: { table: errors }

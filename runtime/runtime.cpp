@@ -211,11 +211,14 @@ struct Runtime::Run {
 
     InputDigests inputDigests;
     std::map<std::string, std::vector<Value>, std::less<>> inputValues;
+    NodeContext::Producers producers;
     for (const auto& [port, wires] : node.inputs)
       for (const auto& wire : wires) {
         const CachedOutputs& from = *states[indexOf(wire.node)].outputs;
         inputDigests[port].push_back(from.digests.at(wire.port));
         inputValues[port].push_back(from.values.at(wire.port));
+        const NodeSpec& producer = states[indexOf(wire.node)].node->spec();
+        producers[port].push_back(options.bindings.count(wire.node) ? nullptr : producer.findOutput(wire.port));
       }
     record.key = nodeKey(node, inputDigests, files);
     const bool cacheable = options.useCache && spec.deterministic();
@@ -241,7 +244,7 @@ struct Runtime::Run {
 
     if (options.progress) options.progress->nodeStarted(node.id, spec.type());
     Hooks hooks(*this, state);
-    NodeContext context(node.id, spec, node.params, std::move(inputValues), hooks);
+    NodeContext context(node.id, spec, node.params, std::move(inputValues), hooks, std::move(producers));
     tbb::this_task_arena::isolate([&] { node.type->run(context); });
     if (shouldStop() && runtime.cancelRequested_.load()) throw Cancelled();
 

@@ -21,7 +21,6 @@ nodes:
   errors:
     type: Compare
     in: { estimate: pca.points, truth: torus }
-    params: { columns: [normal] }
   table:
     type: WriteTable
     in: { table: errors }

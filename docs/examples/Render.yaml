@@ -1,6 +1,6 @@
 pcflow: 1
 name: Render
-description: "An ellipsoid's exact kmax from the front, with a title and a fixed colour range"
+description: "An ellipsoid's exact kmax (Sample's truth.kmax) from the front, with a title and a fixed colour range"
 params:
   picture: { default: out/examples/Render.png, doc: the picture }
 nodes:
@@ -12,8 +12,8 @@ nodes:
     in: { points: ellipsoid }
     params:
       path: "${picture}"
-      color: kmax
+      color: truth.kmax
       range: [0, 3]
       view: front
-      title: ellipsoid kmax
+      title: ellipsoid, exact kmax
       size: [640, 480]

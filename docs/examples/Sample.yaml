@@ -1,6 +1,6 @@
 pcflow: 1
 name: Sample
-description: "The exact mean curvature of a torus sampled by Sample"
+description: "The exact mean curvature of a torus sampled by Sample (its truth.mean_curvature)"
 params:
   picture: { default: out/examples/Sample.png, doc: the picture }
 nodes:
@@ -10,4 +10,4 @@ nodes:
   picture:
     type: Render
     in: { points: torus }
-    params: { path: "${picture}", color: mean_curvature, colormap: coolwarm, size: [640, 480] }
+    params: { path: "${picture}", color: truth.mean_curvature, colormap: coolwarm, size: [640, 480] }

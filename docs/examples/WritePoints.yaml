@@ -1,6 +1,6 @@
 pcflow: 1
 name: WritePoints
-description: "A sampled ellipsoid saved as binary PLY with its exact normals and curvatures; the picture shows kmax"
+description: "A sampled ellipsoid saved as binary PLY with its exact normals and curvatures (truth.*); the picture shows truth.kmax"
 params:
   picture: { default: out/examples/WritePoints.png, doc: the picture }
   out: { default: out/examples/points, doc: folder for the PLY }
@@ -15,4 +15,4 @@ nodes:
   picture:
     type: Render
     in: { points: ellipsoid }
-    params: { path: "${picture}", color: kmax, size: [640, 480] }
+    params: { path: "${picture}", color: truth.kmax, size: [640, 480] }

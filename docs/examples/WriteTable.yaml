@@ -17,7 +17,6 @@ nodes:
   errors:
     type: Compare
     in: { estimate: pca.points, truth: ellipsoid }
-    params: { columns: [normal] }
   table:
     type: WriteTable
     in: { table: errors }

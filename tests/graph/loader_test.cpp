@@ -887,6 +887,6 @@ TEST_CASE("loader: the built-in nodes load a realistic pipeline", "[graph]") {
   // Sample's ground-truth columns flow through AddNoise and PCAFrame
   const auto& columns = pipeline.node("pca").outputColumns.at("points");
   REQUIRE(columns.has_value());
-  for (const char* name : {"normal", "kmin", "outlier", "surface_variation", "frame_status"})
+  for (const char* name : {"normal", "truth.kmin", "truth.normal", "outlier", "surface_variation", "frame_status"})
     CHECK(std::find(columns->begin(), columns->end(), name) != columns->end());
 }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "pcflow/graph/point_cloud.hpp"
@@ -372,4 +373,35 @@ TEST_CASE("Column: values() of a non-double column converts once and lives with 
   const Column normal = Column::typed("normal", 3, std::vector<float>{0, 0, 1, 0.6f, 0.8f, 0});
   REQUIRE(normal.vec3().size() == 2);
   CHECK(normal.vec3()[1] == Vec3(static_cast<double>(0.6f), static_cast<double>(0.8f), 0));
+}
+
+TEST_CASE("PointCloud: the positions digest names the positions, whatever the columns", "[graph][neighbors]") {
+  const PointCloud base = square();
+  const Digest reference = base.positionsDigest();
+  CHECK(reference != Digest{});
+  // columns do not change it; equal positions in another buffer (a file read
+  // twice, a deserialized copy) give the same digest
+  CHECK(base.with(Column::scalars("h", {1, 2, 3, 4})).positionsDigest() == reference);
+  CHECK(base.without("normal").positionsDigest() == reference);
+  CHECK(readBack(bytesOf(base)).positionsDigest() == reference);
+  CHECK(PointCloud({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)}).positionsDigest() == reference);
+  // any moved coordinate, or another order of the points, is other points
+  std::vector<Vec3> moved(base.positions().begin(), base.positions().end());
+  moved[2].z() = std::nextafter(0.0, 1.0);
+  CHECK(base.withPositions(moved).positionsDigest() != reference);
+  std::vector<Vec3> swapped(base.positions().begin(), base.positions().end());
+  std::swap(swapped[0], swapped[1]);
+  CHECK(base.withPositions(swapped).positionsDigest() != reference);
+  CHECK(PointCloud().positionsDigest() != reference);
+}
+
+TEST_CASE("PointCloud: the positions digest is the same when asked from many threads at once", "[graph][neighbors]") {
+  const PointCloud cloud(std::vector<Vec3>(100'000, Vec3(1, 2, 3)));
+  const PointCloud withColumn = cloud.with(Column::scalars("h", std::vector<double>(100'000, 0.5)));
+  std::vector<Digest> seen(8);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < seen.size(); ++t)
+    threads.emplace_back([&, t] { seen[t] = (t % 2 ? withColumn : cloud).positionsDigest(); });
+  for (auto& thread : threads) thread.join();
+  for (const Digest& digest : seen) CHECK(digest == PointCloud(std::vector<Vec3>(100'000, Vec3(1, 2, 3))).positionsDigest());
 }

@@ -89,6 +89,13 @@ TEST_CASE("Registry: schemas that contradict themselves are refused", "[graph]")
                        .output("points", typeOf<PointCloud>(), {.passes = "cloud"}),
                    noRun),
       Catch::Contains("output 'points' passes unknown input 'cloud'"));
+  // a status role speaks of columns the output adds
+  CHECK_THROWS_WITH(NodeSpec("Status", "x").output("points", typeOf<PointCloud>(),
+                                                   {.adds = {"normal"}, .status = {{.column = "fit", .of = {"normal"}}}}),
+                    "Status: output 'points' declares a status role for column 'fit', which it does not add");
+  CHECK_THROWS_WITH(NodeSpec("Status", "x").output("points", typeOf<PointCloud>(),
+                                                   {.adds = {"fit"}, .status = {{.column = "fit", .of = {"normal"}}}}),
+                    Catch::Contains("column 'normal', which it does not add"));
   CHECK_THROWS_WITH(registry.add(minimal("NoRun"), RunFn{}), "node type NoRun: no run function");
   // nothing half-registered
   CHECK(registry.typeNames().empty());

@@ -70,6 +70,19 @@ TEST_CASE("describeJson: defaults in their canonical form, ports with their colu
   CHECK(describeJson(registry.find("Merge")->spec)["inputs"][0]["multiple"] == true);
 }
 
+TEST_CASE("describe and the node reference show which column is the status of which", "[graph]") {
+  const Registry registry = everything();
+  const NodeSpec& pca = registry.find("PCAFrame")->spec;
+  CHECK(describeJson(pca)["outputs"][0]["status_columns"] ==
+        nlohmann::json::array({{{"column", "frame_status"}, {"of", {"normal", "surface_variation"}}}}));
+  CHECK_THAT(describeText(pca), Catch::Contains("adds [normal, surface_variation, frame_status] "
+                                                "(frame_status grades normal, surface_variation)"));
+  CHECK_THAT(nodeReferenceMarkdown(registry),
+             Catch::Contains("(`curvature_status` grades `kmin`, `kmax`, `mean_curvature`, `gauss_curvature`, `dmin`, "
+                             "`dmax`, `normal`)"));
+  CHECK_FALSE(describeJson(registry.find("KNN")->spec)["outputs"][0].contains("status_columns"));
+}
+
 TEST_CASE("describeText: a line per parameter with its default", "[graph]") {
   const Registry registry = graph_test::graphTestRegistry();
   const std::string estimate = describeText(registry.find("Estimate")->spec);

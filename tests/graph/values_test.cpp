@@ -51,12 +51,15 @@ std::string withCount(std::string bytes, std::size_t at, std::uint64_t count) {
   return bytes;
 }
 
-// Three points, each the neighbor of the other two.
+// Three points, each the neighbor of the other two, built on positions
+// whose digest is 0x01 0x02 ... 0x10.
 Neighbors triangleNeighbors() {
   Neighbors neighbors;
   neighbors.offsets = {0, 2, 4, 6};
   neighbors.indices = {1, 2, 0, 2, 0, 1};
   neighbors.sqDistances = {1, 2, 1, 1, 2, 1};
+  for (std::size_t i = 0; i < neighbors.positions.bytes.size(); ++i)
+    neighbors.positions.bytes[i] = static_cast<std::uint8_t>(i + 1);
   return neighbors;
 }
 
@@ -109,6 +112,7 @@ TEST_CASE("Neighbors: serialize then deserialize gives equal lists and digest", 
     CHECK(back.offsets == neighbors.offsets);
     CHECK(back.indices == neighbors.indices);
     CHECK(back.sqDistances == neighbors.sqDistances);
+    CHECK(back.positions == neighbors.positions);  // the cloud they were built on survives the disk cache
     CHECK(digestValue(back) == digestValue(neighbors));
     CHECK(compareValues(neighbors, back, {}).equal);
   }
@@ -128,6 +132,10 @@ TEST_CASE("Neighbors: the digest changes with any index, distance or list bounda
   Neighbors boundary = triangleNeighbors();
   boundary.offsets = {0, 1, 4, 6};
   CHECK(digestValue(boundary) != reference);
+  // the same lists built on other points are another value (another cache key downstream)
+  Neighbors elsewhere = triangleNeighbors();
+  elsewhere.positions.bytes[15] ^= 1;
+  CHECK(digestValue(elsewhere) != reference);
 }
 
 TEST_CASE("Neighbors: truncated or inconsistent bytes throw CorruptData", "[graph]") {

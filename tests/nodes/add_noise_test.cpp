@@ -52,6 +52,8 @@ TEST_CASE("AddNoise perturbs normals only when asked, and needs them then", "[no
   const auto flipped = result.output("flipped").as<PointCloud>().vectors("normal");
   for (std::size_t i = 0; i < truth.size(); ++i) CHECK(flipped[i] == -truth[i]);
   CHECK(result.output("noisy").as<PointCloud>().vectors("normal").data() == truth.data());
+  // the truth of the normal is never perturbed: Compare measures against it
+  CHECK(result.output("flipped").as<PointCloud>().vectors("truth.normal").data() == truth.data());
 
   const std::string error = test::runError(R"(pcflow: 1
 nodes:

@@ -51,11 +51,11 @@ TEST_CASE("AttachColumns refuses a file with another row count", "[nodes]") {
 
 TEST_CASE("WriteTable writes markdown, csv or json by extension", "[nodes]") {
   test::TempDir dir;
-  std::string yaml = "pcflow: 1\nnodes:\n  s: { type: Sample, params: { n: 200 } }\n  c: { type: Compare, in: { estimate: s, truth: s }, params: { columns: [kmin] } }\n";
+  std::string yaml = "pcflow: 1\nnodes:\n  s: { type: Sample, params: { n: 200 } }\n  c: { type: Compare, in: { estimate: s, truth: s }, params: { columns: [normal] } }\n";
   for (const char* ext : {"md", "csv", "json"})
     yaml += std::string("  w") + ext + ": { type: WriteTable, in: { table: c }, params: { path: " + (dir / "sub" / (std::string("t.") + ext)).string() + " } }\n";
   test::runPipeline(yaml);
-  CHECK_THAT(test::readFile(dir / "sub/t.md"), Catch::StartsWith("| column | metric   | value | evaluated"));
-  CHECK_THAT(test::readFile(dir / "sub/t.csv"), Catch::StartsWith("column,metric,value,evaluated,undefined,skipped\nkmin,rmse_abs,0,200,0,0"));
-  CHECK_THAT(test::readFile(dir / "sub/t.json"), Catch::Contains("\"column\": \"kmin\""));
+  CHECK_THAT(test::readFile(dir / "sub/t.md"), Catch::StartsWith("| column | metric        | value | evaluated"));
+  CHECK_THAT(test::readFile(dir / "sub/t.csv"), Catch::StartsWith("column,metric,value,evaluated,undefined,skipped\nnormal,rms_angle_deg,0,200,0,0"));
+  CHECK_THAT(test::readFile(dir / "sub/t.json"), Catch::Contains("\"column\": \"normal\""));
 }

@@ -81,8 +81,8 @@ TEST_CASE("Render colours by one component of a vector column, NAME[i]", "[nodes
 
 TEST_CASE("Render gives the same bytes at 1 and 2 threads", "[nodes][render]") {
   test::TempDir work;
-  test::runPipeline(spherePipeline(work / "one.png", ", color: kmax"), {.threads = 1});
-  test::runPipeline(spherePipeline(work / "two.png", ", color: kmax"), {.threads = 2});
+  test::runPipeline(spherePipeline(work / "one.png", ", color: truth.kmax"), {.threads = 1});
+  test::runPipeline(spherePipeline(work / "two.png", ", color: truth.kmax"), {.threads = 2});
   CHECK(test::readFile(work / "one.png") == test::readFile(work / "two.png"));
 }
 
@@ -92,14 +92,14 @@ TEST_CASE("Render colours by a scalar column with a colorbar, and by normals wit
       "pcflow: 1\nnodes:\n"
       "  sphere: { type: Sample, params: { shape: ellipsoid, n: 4000, seed: 1 } }\n"
       "  scalar: { type: Render, in: { points: sphere }, params: { path: \"" + (work / "scalar.png").string() +
-      "\", size: [320, 240], color: mean_curvature } }\n"
+      "\", size: [320, 240], color: truth.mean_curvature } }\n"
       "  normals: { type: Render, in: { points: sphere }, params: { path: \"" + (work / "normal.png").string() +
       "\", size: [320, 240], color: normal } }\n"
       "  grey: { type: Render, in: { points: sphere }, params: { path: \"" + (work / "grey.png").string() +
       "\", size: [320, 240] } }\n";
   test::runPipeline(withColumn);
   // the colorbar panel takes the right of the picture; without colours it is empty
-  const int panel = frameLayout({.width = 320, .height = 240, .colorbar = ColorbarOptions{.label = "mean_curvature"}})
+  const int panel = frameLayout({.width = 320, .height = 240, .colorbar = ColorbarOptions{.label = "truth.mean_curvature"}})
                         .colorbar.x;
   // the gradient runs from viridis(0) at the bottom to viridis(1) at the top
   // (sampled at row centres, so within a step of the ends)
@@ -152,5 +152,11 @@ TEST_CASE("Render reports a missing input, an unknown column and a bad view", "[
              Catch::Contains("curvature") && Catch::Contains("mean_curvature"));
   CHECK_THAT(test::runError(spherePipeline(work / "b.png", ", view: [10, 120]")), Catch::Contains("elevation"));
   CHECK_THAT(test::runError(spherePipeline(work / "c.png", ", color: \"normal[3]\"")), Catch::Contains("3 components"));
+  // Sample's exact values are truth.*: never drawn in place of a missing estimate
+  CHECK_THAT(test::runError(spherePipeline(work / "d.png", ", color: kmax")),
+             Catch::Contains("no column 'kmax', only its ground truth 'truth.kmax'") &&
+                 Catch::Contains("write `color: truth.kmax`"));
+  CHECK_THAT(test::runError(spherePipeline(work / "e.png", ", color: \"dmin[2]\"")),
+             Catch::Contains("write `color: truth.dmin[2]`"));
   CHECK(work.entries().empty());  // nothing half-written
 }

@@ -1,5 +1,5 @@
 // Sample as a node: the ground-truth columns the schema promises, exactly as
-// the geometry function computes them.
+// the geometry function computes them, in the truth.* namespace.
 #include <catch2/catch.hpp>
 
 #include "pcflow/geometry/shapes.hpp"
@@ -14,11 +14,18 @@ TEST_CASE("Sample writes positions and exact ground truth for each shape", "[nod
     const auto result = test::runPipeline(std::string("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: ") + shape +
                                           ", n: 500, seed: 4 } }\n");
     const auto& cloud = result.output("s").as<PointCloud>();
-    CHECK(cloud.columnNames() == std::vector<std::string>{"dmax", "dmin", "gauss_curvature", "kmax", "kmin",
-                                                          "mean_curvature", "normal"});
+    // the truth under names no estimator writes; `normal` as input data, on the same buffer
+    CHECK(cloud.columnNames() == std::vector<std::string>{"normal", "truth.dmax", "truth.dmin", "truth.gauss_curvature",
+                                                          "truth.kmax", "truth.kmin", "truth.mean_curvature",
+                                                          "truth.normal"});
+    CHECK(cloud.vectors("normal").data() == cloud.vectors("truth.normal").data());
     const SampledShape expected = sampleShape({.shape = parseShape(shape), .count = 500, .seed = 4});
     CHECK(std::equal(expected.positions.begin(), expected.positions.end(), cloud.positions().begin()));
-    const auto kmin = cloud.scalars("kmin"), kmax = cloud.scalars("kmax"), h = cloud.scalars("mean_curvature");
+    CHECK(std::equal(expected.normal.begin(), expected.normal.end(), cloud.vectors("truth.normal").begin()));
+    CHECK(std::equal(expected.dmin.begin(), expected.dmin.end(), cloud.vectors("truth.dmin").begin()));
+    const auto kmin = cloud.scalars("truth.kmin"), kmax = cloud.scalars("truth.kmax"),
+               h = cloud.scalars("truth.mean_curvature");
+    CHECK(std::equal(expected.kmin.begin(), expected.kmin.end(), kmin.begin()));
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       CHECK(kmin[i] <= kmax[i]);
       CHECK(h[i] == Approx((kmin[i] + kmax[i]) / 2).margin(1e-12));
@@ -28,5 +35,5 @@ TEST_CASE("Sample writes positions and exact ground truth for each shape", "[nod
 
 TEST_CASE("Sample's sphere radius reaches the ground truth: H = 1/R", "[nodes]") {
   const auto result = test::runPipeline("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: sphere, radius: 2, n: 100 } }\n");
-  for (double h : result.output("s").as<PointCloud>().scalars("mean_curvature")) CHECK(h == Approx(0.5).epsilon(1e-12));
+  for (double h : result.output("s").as<PointCloud>().scalars("truth.mean_curvature")) CHECK(h == Approx(0.5).epsilon(1e-12));
 }
