@@ -15,19 +15,22 @@ Digest digestValue(const Neighbors& neighbors) {
   Hasher hasher;
   hasher.text("Neighbors")
       .array(std::span<const std::size_t>(neighbors.offsets))
-      .array(std::span<const Index>(neighbors.indices));
+      .array(std::span<const Index>(neighbors.indices))
+      .digest(neighbors.positions);
   return hasher.finish();
 }
 
 void serializeValue(const Neighbors& neighbors, ByteWriter& out) {
   out.array(std::span<const std::size_t>(neighbors.offsets));
   out.array(std::span<const Index>(neighbors.indices));
+  out.put(neighbors.positions.bytes);
 }
 
 std::shared_ptr<const void> deserializeValue(TypeTag<Neighbors>, ByteReader& in) {
   auto neighbors = std::make_shared<Neighbors>();
   neighbors->offsets = in.array<std::size_t>();
   neighbors->indices = in.array<Index>();
+  neighbors->positions.bytes = in.get<decltype(Digest::bytes)>();
   const auto& offsets = neighbors->offsets;
   // Default-constructed lists (no offsets at all) serialize too, so they
   // must read back rather than count as corrupt.
@@ -53,7 +56,9 @@ nlohmann::json summarizeValue(const Neighbors& neighbors) {
   return {{"points", points}, {"edges", neighbors.indices.size()}, {"min_neighbors", least}, {"max_neighbors", most}};
 }
 
-// Lists are exact (indices), so no tolerance applies.
+// Lists are exact (indices), so no tolerance applies. The positions digest is
+// left out: it identifies positions bit for bit, and a snapshot accepts
+// positions within its tolerance.
 CompareReport compareValues(const Neighbors& expected, const Neighbors& actual, const CompareTolerance&) {
   CompareReport report;
   if (expected.offsets != actual.offsets) {

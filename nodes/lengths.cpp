@@ -3,8 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "pcflow/geometry/bounding_box.hpp"
-#include "pcflow/geometry/spacing.hpp"
+#include "pcflow/nodes/cloud_measures.hpp"
 
 namespace pcflow::nodes {
 
@@ -25,13 +24,13 @@ double resolveLength(NodeContext& context, std::string_view name, const PointClo
     case LengthUnit::pixels:
       throw std::logic_error("parameter '" + param + "' is in pixels: the caller converts it");
     case LengthUnit::spacing: {
-      const double spacing = estimateSpacing(cloud.positions());
+      const double spacing = cloudSpacing(cloud);
       context.note("spacing", shortNumber(spacing));
       value = length.value * spacing;
       break;
     }
     case LengthUnit::diagonal: {
-      const double diagonal = boundingBoxDiagonal(cloud.positions());
+      const double diagonal = cloudDiagonal(cloud);
       context.note("diagonal", shortNumber(diagonal));
       value = length.value * diagonal;
       break;

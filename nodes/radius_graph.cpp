@@ -7,6 +7,7 @@
 #include "pcflow/geometry/spacing.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/cloud_measures.hpp"
 #include "pcflow/nodes/lengths.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
@@ -15,9 +16,10 @@ namespace pcflow::nodes {
 static NodeSpec radiusGraphSpec() {
   return NodeSpec("RadiusGraph", "Every point's neighbors within a radius: a ball, or grown along the surface")
       .category("neighborhoods")
-      .version(1)
+      .version(2)
       .input("points", typeOf<PointCloud>())
-      .output("neighbors", typeOf<Neighbors>(), {.doc = "each point's neighbors, nearest first (ties by index)"})
+      .output("neighbors", typeOf<Neighbors>(),
+              {.doc = "each point's neighbors, nearest first (ties by index), tied to these points"})
       .param(Param::length("radius").above(0).allowAuto("the radius holding about `target_neighbors` points: "
                                                         "spacing * sqrt(target_neighbors / pi)")
                  .def("auto")
@@ -37,7 +39,7 @@ static NodeSpec radiusGraphSpec() {
 static void runRadiusGraph(NodeContext& context) {
   const PointCloud& cloud = context.in<PointCloud>("points");
   const double radius = resolveLength(context, "radius", cloud, [&] {
-    const double spacing = estimateSpacing(cloud.positions());
+    const double spacing = cloudSpacing(cloud);
     char text[32];
     std::snprintf(text, sizeof text, "%.6g", spacing);
     context.note("spacing", text);
@@ -58,7 +60,7 @@ static void runRadiusGraph(NodeContext& context) {
     std::snprintf(text, sizeof text, "%.1f", static_cast<double>(total) / static_cast<double>(cloud.size()));
     context.note("mean neighbors", text);
   }
-  context.set("neighbors", std::move(lists));
+  context.set("neighbors", Neighbors{std::move(lists), cloud.positionsDigest()});
 }
 
 void addRadiusGraph(Registry& registry) { registry.add(radiusGraphSpec(), runRadiusGraph); }

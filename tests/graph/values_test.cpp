@@ -51,11 +51,14 @@ std::string withCount(std::string bytes, std::size_t at, std::uint64_t count) {
   return bytes;
 }
 
-// Three points, each the neighbor of the other two.
+// Three points, each the neighbor of the other two, built on positions
+// whose digest is 0x01 0x02 ... 0x10.
 Neighbors triangleNeighbors() {
   Neighbors neighbors;
   neighbors.offsets = {0, 2, 4, 6};
   neighbors.indices = {1, 2, 0, 2, 0, 1};
+  for (std::size_t i = 0; i < neighbors.positions.bytes.size(); ++i)
+    neighbors.positions.bytes[i] = static_cast<std::uint8_t>(i + 1);
   return neighbors;
 }
 
@@ -107,6 +110,7 @@ TEST_CASE("Neighbors: serialize then deserialize gives equal lists and digest", 
     const Neighbors back = readBack<Neighbors>(bytesOf(neighbors));
     CHECK(back.offsets == neighbors.offsets);
     CHECK(back.indices == neighbors.indices);
+    CHECK(back.positions == neighbors.positions);  // the cloud they were built on survives the disk cache
     CHECK(digestValue(back) == digestValue(neighbors));
     CHECK(compareValues(neighbors, back, {}).equal);
   }
@@ -123,6 +127,10 @@ TEST_CASE("Neighbors: the digest changes with any index or list boundary", "[gra
   Neighbors boundary = triangleNeighbors();
   boundary.offsets = {0, 1, 4, 6};
   CHECK(digestValue(boundary) != reference);
+  // the same lists built on other points are another value (another cache key downstream)
+  Neighbors elsewhere = triangleNeighbors();
+  elsewhere.positions.bytes[15] ^= 1;
+  CHECK(digestValue(elsewhere) != reference);
 }
 
 TEST_CASE("Neighbors: truncated or inconsistent bytes throw CorruptData", "[graph]") {
