@@ -72,7 +72,7 @@ int run(const RunArgs& args) {
   options.threads = args.threads;
   options.useCache = !args.noCache;
   // tables are printed at the end; everything else is freed once consumed
-  options.keep = [](const std::string&, const std::string&, const Value& value) { return value.is<Table>(); };
+  options.keep = [](const std::string&, const std::string&, const TypeInfo& type) { return &type == &typeOf<Table>(); };
   options.buildUnwired = [](const std::string&, const PortSpec& port) { return port.type == &typeOf<Table>(); };
 
   const RunResult result = runInterruptibly(runtime, *pipeline, options);

@@ -18,36 +18,58 @@ namespace {
 
 constexpr char kMagic[8] = {'P', 'C', 'F', 'L', 'O', 'W', 'C', '1'};
 // The entry format's version: v2 added the node's warnings to the header,
-// and the stat cache's lines their ctime and hash time.
-constexpr const char* kNamespacePrefix = "v2-";
+// and the stat cache's lines their ctime and hash time; v3 each output's
+// in-memory size, so a hit is known without reading its payloads.
+constexpr const char* kNamespacePrefix = "v3-";
 
-bool readWhole(const fs::path& path, std::string& bytes) {
+// The header of the entry at `path`, checked; nullopt when damaged.
+// `payloadStart` is where the payloads begin, `fileSize` the file's size.
+std::optional<nlohmann::json> readHeader(const fs::path& path, std::uint64_t& payloadStart, std::uint64_t& fileSize) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
+  if (!in) return std::nullopt;
   in.seekg(0, std::ios::end);
   const auto size = in.tellg();
-  if (size < 0) return false;
-  bytes.resize(static_cast<std::size_t>(size));
+  if (size < 0) return std::nullopt;
+  fileSize = static_cast<std::uint64_t>(size);
   in.seekg(0);
-  in.read(bytes.data(), size);
-  return static_cast<bool>(in);
-}
-
-// The header of an entry, checked; nullopt when damaged.
-std::optional<nlohmann::json> readHeader(std::string_view bytes, std::size_t& payloadStart) {
-  if (bytes.size() < sizeof kMagic + 16 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) return std::nullopt;
-  std::uint64_t headerSize;
-  std::memcpy(&headerSize, bytes.data() + sizeof kMagic, sizeof headerSize);
-  const std::size_t headerStart = sizeof kMagic + sizeof headerSize;
-  if (headerSize > bytes.size() - headerStart - sizeof(std::uint64_t)) return std::nullopt;
-  const std::string_view header = bytes.substr(headerStart, headerSize);
-  std::uint64_t checksum;
-  std::memcpy(&checksum, bytes.data() + headerStart + headerSize, sizeof checksum);
-  if (checksum != checksum64(header.data(), header.size())) return std::nullopt;
+  char magic[sizeof kMagic];
+  std::uint64_t headerSize = 0;
+  in.read(magic, sizeof magic);
+  in.read(reinterpret_cast<char*>(&headerSize), sizeof headerSize);
+  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) return std::nullopt;
+  const std::uint64_t headerStart = sizeof kMagic + sizeof headerSize;
+  if (headerSize > fileSize - headerStart || fileSize - headerStart - headerSize < sizeof(std::uint64_t))
+    return std::nullopt;
+  std::string header(static_cast<std::size_t>(headerSize), '\0');
+  std::uint64_t checksum = 0;
+  in.read(header.data(), static_cast<std::streamsize>(headerSize));
+  in.read(reinterpret_cast<char*>(&checksum), sizeof checksum);
+  if (!in || checksum != checksum64(header.data(), header.size())) return std::nullopt;
   payloadStart = headerStart + headerSize + sizeof checksum;
   auto parsed = nlohmann::json::parse(header, nullptr, false);
   if (parsed.is_discarded() || !parsed.is_object()) return std::nullopt;
   return parsed;
+}
+
+// Where one output's payload lies in its entry file.
+struct PayloadPlace {
+  std::uint64_t offset = 0;
+  std::uint64_t size = 0;
+  std::uint64_t checksum = 0;
+};
+
+// Reads one payload back and deserialises it; CorruptData when it cannot.
+Value readPayload(const fs::path& path, const PayloadPlace& place, const TypeInfo& type) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(static_cast<std::size_t>(place.size), '\0');
+  in.seekg(static_cast<std::streamoff>(place.offset));
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw CorruptData("is unreadable or truncated");
+  if (checksum64(bytes.data(), bytes.size()) != place.checksum) throw CorruptData("has a payload that fails its checksum");
+  ByteReader reader(bytes);
+  auto data = type.deserialize(reader);
+  reader.expectEnd();
+  return Value(type, std::move(data));
 }
 
 }  // namespace
@@ -66,54 +88,59 @@ fs::path DiskCache::entryPath(const Digest& key) const {
   return namespace_ / "objects" / hex.substr(0, 2) / (hex + ".entry");
 }
 
-std::optional<CachedOutputs> DiskCache::load(const Digest& key, const Registry& types, std::string* problem) const {
+std::shared_ptr<const CachedOutputs> DiskCache::load(const Digest& key, const Registry& types,
+                                                     std::string* problem) const {
   const fs::path path = entryPath(key);
   std::error_code error;
-  if (!fs::exists(path, error)) return std::nullopt;
-  auto reject = [&](const std::string& why) -> std::optional<CachedOutputs> {
+  if (!fs::exists(path, error)) return nullptr;
+  auto reject = [&](const std::string& why) -> std::shared_ptr<const CachedOutputs> {
     if (problem) *problem = "cache entry " + key.hex().substr(0, 12) + " " + why + "; recomputing";
     fs::remove(path, error);
-    return std::nullopt;
+    return nullptr;
   };
-  std::string bytes;
-  if (!readWhole(path, bytes)) return reject("is unreadable");
-  std::size_t payloadStart = 0;
-  const auto header = readHeader(bytes, payloadStart);
+  std::uint64_t payloadStart = 0, fileSize = 0;
+  const auto header = readHeader(path, payloadStart, fileSize);
   if (!header) return reject("has a damaged header");
   try {
     if (header->at("key").get<std::string>() != key.hex()) return reject("belongs to another key");
-    CachedOutputs outputs;
-    outputs.nodeType = header->value("node_type", "");
-    outputs.nodeId = header->value("node_id", "");
-    std::size_t expectedEnd = payloadStart;
+    auto outputs = std::make_shared<CachedOutputs>();
+    outputs->nodeType = header->value("node_type", "");
+    outputs->nodeId = header->value("node_id", "");
+    std::map<std::string, PayloadPlace, std::less<>> places;
+    std::uint64_t expectedEnd = payloadStart;
     for (const auto& output : header->at("outputs")) {
       const std::string port = output.at("port");
       const auto offset = output.at("offset").get<std::uint64_t>();
       const auto size = output.at("size").get<std::uint64_t>();
-      if (offset != expectedEnd - payloadStart || size > bytes.size() - expectedEnd) return reject("is truncated");
-      const std::string_view payload = std::string_view(bytes).substr(expectedEnd, size);
+      if (offset != expectedEnd - payloadStart || size > fileSize - expectedEnd) return reject("is truncated");
+      places[port] = {expectedEnd, size, output.at("checksum").get<std::uint64_t>()};
       expectedEnd += size;
-      if (checksum64(payload.data(), payload.size()) != output.at("checksum").get<std::uint64_t>())
-        return reject("has a payload that fails its checksum");
       const TypeInfo* type = types.findValueType(output.at("type").get<std::string>());
       if (!type) return reject("holds an unknown value type");
-      ByteReader reader(payload);
-      auto data = type->deserialize(reader);
-      reader.expectEnd();
-      outputs.values[port] = Value(*type, std::move(data));
-      outputs.digests[port] = Digest::fromHex(output.at("digest").get<std::string>());
+      outputs->setStored(port, {type, Digest::fromHex(output.at("digest").get<std::string>()),
+                                output.at("bytes").get<std::size_t>()});
     }
-    if (expectedEnd != bytes.size()) return reject("has trailing bytes");
+    if (expectedEnd != fileSize) return reject("has trailing bytes");
     for (const auto& note : header->value("notes", nlohmann::json::array()))
-      outputs.notes.emplace_back(note.at(0).get<std::string>(), note.at(1).get<std::string>());
-    for (const auto& warning : header->at("warnings")) outputs.warnings.push_back(warning.get<std::string>());
+      outputs->notes.emplace_back(note.at(0).get<std::string>(), note.at(1).get<std::string>());
+    for (const auto& warning : header->at("warnings")) outputs->warnings.push_back(warning.get<std::string>());
     for (const auto& file : header->at("files"))
-      outputs.files.push_back({fs::path(file.at("path").get<std::string>()), file.at("size").get<std::uintmax_t>(),
-                               Digest::fromHex(file.at("digest").get<std::string>())});
+      outputs->files.push_back({fs::path(file.at("path").get<std::string>()), file.at("size").get<std::uintmax_t>(),
+                                Digest::fromHex(file.at("digest").get<std::string>())});
+    // A payload found damaged when it is needed removes the entry, so the
+    // node that recomputes it stores a good one.
+    const std::string name = "cache entry " + key.hex().substr(0, 12);
+    outputs->setLoader([path, name, places = std::move(places)](const std::string& port, const OutputInfo& info) {
+      try {
+        return readPayload(path, places.at(port), *info.type);
+      } catch (const CorruptData& e) {
+        std::error_code ignored;
+        fs::remove(path, ignored);
+        throw CorruptData(name + " " + e.what());
+      }
+    });
     fs::last_write_time(path, fs::file_time_type::clock::now(), error);  // recency for gc
     return outputs;
-  } catch (const CorruptData& e) {
-    return reject(std::string("is corrupt (") + e.what() + ")");
   } catch (const std::exception& e) {
     return reject(std::string("is inconsistent (") + e.what() + ")");
   }
@@ -126,13 +153,15 @@ void DiskCache::store(const Digest& key, const CachedOutputs& outputs) const {
   header["node_id"] = outputs.nodeId;
   header["outputs"] = nlohmann::json::array();
   std::string payloads;
-  for (const auto& [port, value] : outputs.values) {
+  for (const auto& [port, info] : outputs.ports()) {
     ByteWriter writer;
+    const Value value = outputs.value(port);
     value.type().serialize(value.raw(), writer);
     const std::string& bytes = writer.bytes();
     header["outputs"].push_back({{"port", port},
                                  {"type", std::string(value.typeName())},
-                                 {"digest", outputs.digests.at(port).hex()},
+                                 {"digest", info.digest.hex()},
+                                 {"bytes", info.bytes},
                                  {"offset", payloads.size()},
                                  {"size", bytes.size()},
                                  {"checksum", checksum64(bytes.data(), bytes.size())}});

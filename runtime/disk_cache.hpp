@@ -5,6 +5,7 @@
 // miss that gets replaced — never a crash.
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,12 +23,15 @@ class DiskCache {
   explicit DiskCache(std::filesystem::path root);
 
   const std::filesystem::path& root() const { return root_; }
-  // root/v2-<build fingerprint>: the only folder this build reads or writes.
+  // root/v3-<build fingerprint>: the only folder this build reads or writes.
   const std::filesystem::path& namespaceDir() const { return namespace_; }
 
-  // The entry for `key`, or nullopt. `problem` says why an entry that
-  // existed was not usable (it is removed).
-  std::optional<CachedOutputs> load(const Digest& key, const Registry& types, std::string* problem = nullptr) const;
+  // The entry for `key`, or null. Reads the header only: each value is read
+  // when first asked for (CorruptData then if its payload is damaged; the
+  // entry is removed). `problem` says why an entry that existed was not
+  // usable (it is removed).
+  std::shared_ptr<const CachedOutputs> load(const Digest& key, const Registry& types,
+                                            std::string* problem = nullptr) const;
   void store(const Digest& key, const CachedOutputs& outputs) const;
   std::filesystem::path entryPath(const Digest& key) const;
 

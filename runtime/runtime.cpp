@@ -57,7 +57,9 @@ struct Runtime::Run {
     std::vector<std::size_t> producers, consumers;
     std::atomic<int> pendingProducers{0};
     std::atomic<int> pendingConsumers{0};
-    std::shared_ptr<const CachedOutputs> outputs;
+    std::shared_ptr<const CachedOutputs> outputs;  // read through outputsOf()
+    std::mutex outputsMutex;  // outputs, replaced when recomputed for a consumer
+    std::mutex recomputeMutex;  // one recomputation at a time
     std::vector<std::string> wanted;  // the output ports to build
     NodeRecord record;
     std::mutex mutex;  // record.warnings
@@ -137,7 +139,7 @@ struct Runtime::Run {
 
   // An entry serves a node only when it holds every output this run builds.
   static bool holdsAll(const CachedOutputs& outputs, const std::vector<std::string>& ports) {
-    return std::all_of(ports.begin(), ports.end(), [&](const std::string& port) { return outputs.values.count(port); });
+    return std::all_of(ports.begin(), ports.end(), [&](const std::string& port) { return outputs.holds(port); });
   }
 
   bool shouldStop() const { return runtime.cancelRequested_.load() || failed.load(); }
@@ -150,7 +152,7 @@ struct Runtime::Run {
     State& state = states[i];
     NodeRecord& record = state.record;
     const bool producersOk = std::all_of(state.producers.begin(), state.producers.end(),
-                                         [&](std::size_t p) { return states[p].outputs != nullptr; });
+                                         [&](std::size_t p) { return outputsOf(p) != nullptr; });
     if (runtime.cancelRequested_.load()) {
       record.outcome = NodeOutcome::cancelled;
     } else if (failed.load() || !producersOk) {
@@ -173,7 +175,7 @@ struct Runtime::Run {
   void fail(State& state, const std::string& message) {
     state.record.outcome = NodeOutcome::failed;
     state.record.error = "node '" + state.node->id + "' (" + state.node->spec().type() + "): " + message;
-    state.outputs.reset();
+    setOutputs(state, nullptr);
     std::lock_guard lock(errorMutex);
     if (firstError.empty()) firstError = state.record.error;
     failed = true;
@@ -182,10 +184,63 @@ struct Runtime::Run {
   // Drops a producer's outputs once its last consumer is done, unless kept.
   void release(std::size_t producer) {
     State& state = states[producer];
-    if (--state.pendingConsumers > 0 || !options.keep || !state.outputs) return;
+    if (--state.pendingConsumers > 0 || !options.keep) return;
+    const auto outputs = outputsOf(producer);
+    if (!outputs) return;
     bool keepAny = false;
-    for (const auto& [port, value] : state.outputs->values) keepAny = keepAny || options.keep(state.node->id, port, value);
-    if (!keepAny) state.outputs.reset();
+    for (const auto& [port, info] : outputs->ports()) keepAny = keepAny || options.keep(state.node->id, port, *info.type);
+    if (!keepAny) setOutputs(state, nullptr);
+  }
+
+  std::shared_ptr<const CachedOutputs> outputsOf(std::size_t i) {
+    std::lock_guard lock(states[i].outputsMutex);
+    return states[i].outputs;
+  }
+
+  void setOutputs(State& state, std::shared_ptr<const CachedOutputs> outputs) {
+    std::lock_guard lock(state.outputsMutex);
+    state.outputs = std::move(outputs);
+  }
+
+  // The value of a producer's output for a node that runs (or for the
+  // result). A hit's values are read only here; one that cannot be read back
+  // (its entry damaged since the hit) makes the producer compute again.
+  Value input(std::size_t producer, const std::string& port) {
+    auto outputs = outputsOf(producer);
+    if (outputs) {
+      try {
+        return outputs->value(port);
+      } catch (const CorruptData& e) {
+        return recompute(producer, outputs, std::string(e.what()) + "; recomputing")->value(port);
+      }
+    }
+    return recompute(producer, nullptr, {})->value(port);
+  }
+
+  // Computes node i again, bypassing the caches, because its outputs are
+  // damaged (`stale`) or were dropped by release() (null; the memory cache
+  // may still hold them).
+  std::shared_ptr<const CachedOutputs> recompute(std::size_t i, const std::shared_ptr<const CachedOutputs>& stale,
+                                                 const std::string& problem) {
+    State& state = states[i];
+    std::lock_guard lock(state.recomputeMutex);
+    if (auto current = outputsOf(i); current && current != stale) return current;  // another consumer did
+    if (!stale)
+      if (auto held = runtime.memory_.find(state.record.key)) {
+        setOutputs(state, held);
+        return held;
+      }
+    {
+      // the record tells of this evaluation, the one the run's values come from
+      std::lock_guard warningsLock(state.mutex);
+      state.record.warnings.clear();
+      if (!problem.empty()) state.record.warnings.push_back(problem);
+    }
+    if (!problem.empty() && options.progress) options.progress->warning(state.node->id, problem);
+    evaluate(state, /*fromCaches=*/false);
+    if (options.progress) options.progress->nodeFinished(state.record);
+    if (auto current = outputsOf(i)) return current;
+    throw std::runtime_error("node '" + state.node->id + "' produced no outputs");
   }
 
   // A cached sink counts only while the files it wrote are still there,
@@ -199,7 +254,7 @@ struct Runtime::Run {
     return true;
   }
 
-  void evaluate(State& state) {
+  void evaluate(State& state, bool fromCaches = true) {
     const PipelineNode& node = *state.node;
     const NodeSpec& spec = node.spec();
     NodeRecord& record = state.record;
@@ -218,32 +273,33 @@ struct Runtime::Run {
           if (!bound->second.as<PointCloud>().has(column))
             throw std::invalid_argument("the bound cloud lacks the declared column '" + column + "'");
       auto outputs = std::make_shared<CachedOutputs>();
-      outputs->values[port] = bound->second;
-      outputs->digests[port] = bound->second.digest();
-      record.key = outputs->digests[port];
+      outputs->set(port, bound->second, bound->second.digest());
+      record.key = outputs->digest(port);
       record.outcome = NodeOutcome::bound;
       record.bytes = outputs->byteSize();
-      state.outputs = std::move(outputs);
+      setOutputs(state, std::move(outputs));
       return;
     }
     if (spec.isSink() && !options.runSinks) {
       record.outcome = NodeOutcome::notRun;
-      state.outputs = std::make_shared<CachedOutputs>();
+      setOutputs(state, std::make_shared<CachedOutputs>());
       return;
     }
 
+    // The key needs only the inputs' digests; their values are read once
+    // the node is known to run.
     InputDigests inputDigests;
-    std::map<std::string, std::vector<Value>, std::less<>> inputValues;
     for (const auto& [port, wires] : node.inputs)
       for (const auto& wire : wires) {
-        const CachedOutputs& from = *states[indexOf(wire.node)].outputs;
-        inputDigests[port].push_back(from.digests.at(wire.port));
-        inputValues[port].push_back(from.values.at(wire.port));
+        const std::size_t producer = indexOf(wire.node);
+        auto from = outputsOf(producer);
+        if (!from) from = recompute(producer, nullptr, {});
+        inputDigests[port].push_back(from->digest(wire.port));
       }
     record.key = nodeKey(node, inputDigests, files);
     const bool cacheable = options.useCache && spec.deterministic();
 
-    if (cacheable) {
+    if (cacheable && fromCaches) {
       if (auto hit = runtime.memory_.find(record.key); hit && holdsAll(*hit, state.wanted) && filesIntact(*hit)) {
         record.outcome = NodeOutcome::memoryHit;
         replayWarnings(state, *hit);
@@ -252,9 +308,8 @@ struct Runtime::Run {
       }
       if (disk) {
         std::string problem;
-        if (auto loaded = disk->load(record.key, runtime.registry_, &problem);
-            loaded && holdsAll(*loaded, state.wanted) && filesIntact(*loaded)) {
-          auto hit = std::make_shared<const CachedOutputs>(std::move(*loaded));
+        if (auto hit = disk->load(record.key, runtime.registry_, &problem);
+            hit && holdsAll(*hit, state.wanted) && filesIntact(*hit)) {
           runtime.memory_.insert(record.key, hit);
           record.outcome = NodeOutcome::diskHit;
           replayWarnings(state, *hit);
@@ -264,6 +319,10 @@ struct Runtime::Run {
         if (!problem.empty()) record.warnings.push_back(problem);
       }
     }
+
+    std::map<std::string, std::vector<Value>, std::less<>> inputValues;
+    for (const auto& [port, wires] : node.inputs)
+      for (const auto& wire : wires) inputValues[port].push_back(input(indexOf(wire.node), wire.port));
 
     if (options.progress) options.progress->nodeStarted(node.id, spec.type());
     Hooks hooks(*this, state);
@@ -276,10 +335,10 @@ struct Runtime::Run {
     auto outputs = std::make_shared<CachedOutputs>();
     outputs->nodeType = spec.type();
     outputs->nodeId = node.id;
-    outputs->values = context.takeOutputs();
+    auto values = context.takeOutputs();
     for (const auto& port : spec.outputs()) {
-      auto value = outputs->values.find(port.name);
-      if (value == outputs->values.end()) {
+      auto value = values.find(port.name);
+      if (value == values.end()) {
         if (!context.wants(port.name)) continue;
         throw std::logic_error("the node did not set its output '" + port.name + "'");
       }
@@ -287,7 +346,7 @@ struct Runtime::Run {
         for (const auto& column : port.options.adds)
           if (!value->second.as<PointCloud>().has(column))
             throw std::logic_error("output '" + port.name + "' lacks the column '" + column + "' it promises");
-      outputs->digests[port.name] = value->second.digest();
+      outputs->set(port.name, value->second, value->second.digest());
     }
     for (const auto& file : context.filesWritten())
       outputs->files.push_back({absoluteNormalPath(file.path), file.size, Digest{file.contentHash}});
@@ -324,7 +383,7 @@ struct Runtime::Run {
     state.record.seconds = secondsSince(started);
     state.record.notes = outputs->notes;
     state.record.bytes = outputs->byteSize();
-    state.outputs = std::move(outputs);
+    setOutputs(state, std::move(outputs));
   }
 
   std::size_t indexOf(const std::string& id) const {
@@ -375,15 +434,26 @@ RunResult Runtime::run(const Pipeline& pipeline, const RunOptions& options) {
   }
 
   RunResult result;
+  // the kept values of hits are read now (the arena: a damaged one is recomputed)
+  arena.execute([&] {
+    for (std::size_t i = 0; i < run.states.size(); ++i) {
+      const auto outputs = run.outputsOf(i);
+      if (!outputs) continue;
+      const std::string& id = run.states[i].node->id;
+      for (const auto& [port, info] : outputs->ports())
+        if (!options.keep || options.keep(id, port, *info.type)) {
+          try {
+            result.outputs_[id][port] = run.input(i, port);
+          } catch (const std::exception& e) {
+            run.fail(run.states[i], e.what());
+          }
+        }
+    }
+  });
   result.cancelled_ = cancelRequested_.load();
   result.ok_ = !run.failed.load() && !result.cancelled_;
   result.error_ = run.firstError;
-  for (auto& state : run.states) {
-    result.records_.push_back(state.record);
-    if (!state.outputs) continue;
-    for (const auto& [port, value] : state.outputs->values)
-      if (!options.keep || options.keep(state.node->id, port, value)) result.outputs_[state.node->id][port] = value;
-  }
+  for (auto& state : run.states) result.records_.push_back(state.record);
   if (options.progress) options.progress->runFinished(result.ok_);
   return result;
 }

@@ -33,7 +33,9 @@ struct RunOptions {
   // is not run and its single output is this value.
   std::map<std::string, Value, std::less<>> bindings{};
   // Which outputs the result keeps once nobody needs them; default: all.
-  std::function<bool(const std::string& node, const std::string& port, const Value&)> keep{};
+  // It sees the type, not the value: a disk hit's values are read only when
+  // a node that runs, or the result, needs them.
+  std::function<bool(const std::string& node, const std::string& port, const TypeInfo& type)> keep{};
   // Which outputs that no node reads are built at all; default: all, since a
   // host application may read any of them. `pcflow run` builds only tables.
   std::function<bool(const std::string& node, const PortSpec& port)> buildUnwired{};

@@ -284,7 +284,7 @@ nodes:
 TEST_CASE("keep() decides which outputs survive the run", "[runtime]") {
   Runtime runtime(testRegistry());
   RunOptions options;
-  options.keep = [](const std::string& node, const std::string&, const Value&) { return node == "merge"; };
+  options.keep = [](const std::string& node, const std::string&, const TypeInfo&) { return node == "merge"; };
   const RunResult result = runtime.run(chain(), options);
   REQUIRE(result.ok());
   CHECK(result.hasOutput("merge", "points"));

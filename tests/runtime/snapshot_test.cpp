@@ -172,6 +172,13 @@ namespace {
 
 constexpr std::size_t kLargePoints = 20000;  // 20,000 x 56 bytes: over the 256 KiB payload limit
 
+// `values` stored as a column of `type`.
+ColumnValues inType(ColumnType type, const std::vector<double>& values) {
+  ColumnValues typed(type, values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) typed.set(i, values[i]);
+  return typed;
+}
+
 // A cloud over the payload limit, with a `dmin` column between 0.75 and 1.25
 // and unit normals; with an `origin` column when `origins`.
 PointCloud largeCloud(bool origins = false) {
@@ -187,7 +194,7 @@ PointCloud largeCloud(bool origins = false) {
   PointCloud cloud = PointCloud(std::move(positions))
                          .with(Column::vectors("normal", std::move(normals)))
                          .with(Column::scalars("dmin", std::move(dmin)));
-  return origins ? cloud.with(Column::scalars("origin", std::move(origin), true)) : cloud;
+  return origins ? cloud.with(Column::fromValues("origin", 1, inType(ColumnType::i32, origin))) : cloud;
 }
 
 std::vector<std::size_t> sampledRows(const nlohmann::json& snapshot) {
@@ -214,7 +221,7 @@ PointCloud withColumnChanged(const PointCloud& cloud, const std::string& name,
   for (std::size_t row = 0; row < column.rows(); ++row)
     for (int c = 0; c < column.width(); ++c) values.push_back(column.at(row, c));
   change(values);
-  return cloud.with(Column::fromValues(name, column.width(), column.integer(), std::move(values)));
+  return cloud.with(Column::fromValues(name, column.width(), inType(column.type(), values)));
 }
 
 std::vector<Vec3> normalsOf(const PointCloud& cloud) {
@@ -274,7 +281,7 @@ TEST_CASE("snapshots of clouds over the payload limit see a change at one point"
     }
   }
   SECTION("an integer changed at one point") {
-    const PointCloud labelled = cloud.with(Column::scalars("label", std::vector<double>(kLargePoints, 3), true));
+    const PointCloud labelled = cloud.with(Column::fromValues("label", 1, inType(ColumnType::i32, std::vector<double>(kLargePoints, 3))));
     const nlohmann::json recorded = makeSnapshot(Value::of(labelled), "x.points", SnapshotOptions{}.payloadLimit);
     const std::size_t a = rowAfter(7, sampledRows(recorded), false, labelled);
     const auto differences = check(recorded, withColumnChanged(labelled, "label", [&](auto& v) { v[a] = 4; }));
@@ -333,7 +340,7 @@ TEST_CASE("snapshots of clouds over the payload limit pass changes within the to
         std::vector<double> values;
         for (std::size_t i : order)
           for (int c = 0; c < column.width(); ++c) values.push_back(column.at(i, c));
-        reversed = reversed.with(Column::fromValues(column.name(), column.width(), column.integer(), std::move(values)));
+        reversed = reversed.with(Column::fromValues(column.name(), column.width(), inType(column.type(), values)));
       }
       REQUIRE(compareValues(cloud, reversed, tolerance).equal);
       CHECK(check(snapshot, reversed).empty());

@@ -1,0 +1,161 @@
+// The disk store's cost: a hit reads an entry's header only, a value is
+// read when a node that runs (or the run's result) needs it, and a payload
+// found damaged then is a miss that the producer recomputes.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <fstream>
+
+#include "pcflow/nodes/builtin.hpp"
+#include "pcflow/runtime/disk_cache.hpp"
+#include "pcflow/runtime/runtime.hpp"
+#include "support/files.hpp"
+
+namespace pcflow {
+
+// A test value whose deserialisations are counted.
+struct Tally {
+  std::int64_t value = 0;
+};
+
+namespace {
+std::atomic<int> tallyReads{0};
+}  // namespace
+
+Digest digestValue(const Tally& tally) { return Hasher().u64(static_cast<std::uint64_t>(tally.value)).finish(); }
+void serializeValue(const Tally& tally, ByteWriter& out) { out.put(tally.value); }
+std::shared_ptr<const void> deserializeValue(TypeTag<Tally>, ByteReader& in) {
+  ++tallyReads;
+  return std::make_shared<const Tally>(Tally{in.get<std::int64_t>()});
+}
+nlohmann::json summarizeValue(const Tally& tally) { return tally.value; }
+CompareReport compareValues(const Tally& expected, const Tally& actual, const CompareTolerance&) {
+  CompareReport report;
+  if (expected.value != actual.value) report.fail("the tallies differ");
+  return report;
+}
+std::size_t byteSizeOf(const Tally&) { return sizeof(Tally); }
+
+template <>
+const TypeInfo& typeOf<Tally>() {
+  static const TypeInfoFor<Tally> info("Tally");
+  return info;
+}
+
+}  // namespace pcflow
+
+using namespace pcflow;
+
+namespace {
+
+// Start (source of `value`) -> Add (x + `by`) nodes, on Tally values.
+const Registry& tallyRegistry() {
+  static const Registry types = [] {
+    Registry built;
+    registerBuiltinNodes(built);
+    built.addValueType(typeOf<Tally>());
+    built.add(NodeSpec("Start", "test: a tally").output("tally", typeOf<Tally>()).param(Param::integer("value").def(0)),
+              [](NodeContext& context) { context.set("tally", Tally{context.integer("value")}); });
+    built.add(NodeSpec("Add", "test: tally + by")
+                  .input("tally", typeOf<Tally>())
+                  .output("tally", typeOf<Tally>())
+                  .param(Param::integer("by").def(1)),
+              [](NodeContext& context) {
+                context.set("tally", Tally{context.in<Tally>("tally").value + context.integer("by")});
+              });
+    return built;
+  }();
+  return types;
+}
+
+Pipeline tallies(std::int64_t lastBy = 1) {
+  return loadPipelineText("pcflow: 1\nnodes:\n"
+                          "  start: { type: Start, params: { value: 5 } }\n"
+                          "  one: { type: Add, in: { tally: start } }\n"
+                          "  two: { type: Add, in: { tally: one }, params: { by: " +
+                              std::to_string(lastBy) + " } }\n",
+                          tallyRegistry());
+}
+
+RunOptions keepNothing() {
+  RunOptions options;
+  // generic, so it reads as the keep() of any version of RunOptions
+  options.keep = [](const std::string&, const std::string&, const auto&) { return false; };
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("store: a fully cached rerun reads no payload", "[runtime][store]") {
+  test::TempDir cache;
+  {
+    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
+    REQUIRE(runtime.run(tallies(), keepNothing()).ok());
+  }
+  tallyReads = 0;
+  Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
+  const RunResult result = fresh.run(tallies(), keepNothing());
+  REQUIRE(result.ok());
+  for (const auto& record : result.records()) {
+    CHECK(record.outcome == NodeOutcome::diskHit);
+    CHECK(record.bytes == sizeof(Tally));  // --explain's bytes, from the header
+  }
+  CHECK(tallyReads == 0);
+
+  // a node that runs reads exactly the input it needs
+  const RunResult changed = fresh.run(tallies(2), keepNothing());
+  REQUIRE(changed.ok());
+  CHECK(changed.record("two").outcome == NodeOutcome::computed);
+  CHECK(tallyReads == 1);
+}
+
+TEST_CASE("store: a kept value of a hit is read for the result", "[runtime][store]") {
+  test::TempDir cache;
+  {
+    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
+    REQUIRE(runtime.run(tallies()).ok());
+  }
+  tallyReads = 0;
+  Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
+  RunOptions options;
+  options.keep = [](const std::string& node, const std::string&, const TypeInfo&) { return node == "two"; };
+  const RunResult result = fresh.run(tallies(), options);
+  REQUIRE(result.ok());
+  CHECK(result.output("two").as<Tally>().value == 7);
+  CHECK_FALSE(result.hasOutput("one", "tally"));
+  CHECK(tallyReads == 1);
+}
+
+TEST_CASE("store: a payload damaged after the hit is recomputed when a node needs it", "[runtime][store]") {
+  test::TempDir cache;
+  Digest startKey;
+  {
+    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
+    const RunResult first = runtime.run(tallies(), keepNothing());
+    REQUIRE(first.ok());
+    startKey = first.record("start").key;
+  }
+  Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
+  // a hit: the header is good, so the damage shows only when the value is read
+  const auto entry = DiskCache(cache.path()).entryPath(startKey);
+  const auto size = std::filesystem::file_size(entry);
+  {
+    std::fstream file(entry, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(static_cast<std::streamoff>(size - 1));
+    file.write("\x7f", 1);
+  }
+  // `one` changes, so it runs and reads start's damaged value
+  const Pipeline changed = loadPipelineText("pcflow: 1\nnodes:\n"
+                                            "  start: { type: Start, params: { value: 5 } }\n"
+                                            "  one: { type: Add, in: { tally: start }, params: { by: 10 } }\n",
+                                            tallyRegistry());
+  const RunResult result = fresh.run(changed);
+  REQUIRE(result.ok());
+  CHECK(result.record("start").outcome == NodeOutcome::computed);
+  REQUIRE(result.record("start").warnings.size() == 1);
+  CHECK_THAT(result.record("start").warnings[0], Catch::Contains("fails its checksum"));
+  CHECK(result.output("one").as<Tally>().value == 15);
+  // the recomputed entry replaced the damaged one
+  Runtime again(tallyRegistry(), {.cacheDir = cache.path()});
+  CHECK(again.run(changed).record("start").outcome == NodeOutcome::diskHit);
+}
