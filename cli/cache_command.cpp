@@ -6,6 +6,7 @@
 #include "pcflow/graph/table.hpp"
 #include "pcflow/runtime/disk_cache.hpp"
 #include "pcflow/runtime/progress_printers.hpp"
+#include "pcflow/runtime/run_history.hpp"
 
 namespace pcflow::cli {
 
@@ -29,14 +30,15 @@ Command addCacheCommand(CLI::App& app) {
   command->add_option("--cache-dir", args->cacheDir, "cache folder (default: $XDG_CACHE_HOME/pcflow)");
   CLI::App* ls = command->add_subcommand("ls", "List the entries, most recently used first");
   CLI::App* stats = command->add_subcommand("stats", "Entry count and size");
-  CLI::App* gc = command->add_subcommand("gc", "Remove stale, old or least recently used entries");
+  CLI::App* gc = command->add_subcommand("gc", "Remove stale, old or least recently used entries and run records");
   gc->add_option("--max-size", args->maxSize, "keep at most this much, e.g. 5G");
   gc->add_option("--max-age", args->maxAge, "remove entries unused for longer, e.g. 30d");
-  CLI::App* clear = command->add_subcommand("clear", "Remove every entry");
+  CLI::App* clear = command->add_subcommand("clear", "Remove every entry and run record");
   // `pcflow cache ls --cache-dir D` as well as `pcflow cache --cache-dir D ls`
   for (CLI::App* sub : {ls, stats, gc, clear}) sub->fallthrough();
   return [=] {
-    const DiskCache cache(args->cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args->cacheDir));
+    const std::filesystem::path root = args->cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args->cacheDir);
+    const DiskCache cache(root);
     if (ls->parsed()) {
       Table table({"key", "node", "type", "bytes", "last used"});
       for (const auto& entry : cache.entries())
@@ -57,10 +59,14 @@ Command addCacheCommand(CLI::App& app) {
         return int(kInvalid);
       }
       const auto result = cache.gc(maxBytes, maxAge);
-      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << '\n';
+      const std::size_t runs = pruneRunHistory(root, maxAge);
+      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << "; "
+                << runs << " run records\n";
     } else if (clear->parsed()) {
       const auto result = cache.clear();
-      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << '\n';
+      const std::size_t runs = clearRunHistory(root);
+      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << "; "
+                << runs << " run records\n";
     }
     return int(kOk);
   };

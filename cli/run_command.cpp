@@ -1,5 +1,6 @@
 // pcflow run PIPELINE: validate, schedule, cache, report.
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -29,6 +30,7 @@ struct RunArgs {
   bool dryRun = false;
   bool quiet = false;
   std::string memoryBudget = "2G";
+  std::string cacheMaxSize;  // empty: $PCFLOW_CACHE_MAX_SIZE, else RuntimeOptions' default
 };
 
 int run(const RunArgs& args) {
@@ -64,6 +66,15 @@ int run(const RunArgs& args) {
     std::cerr << "--memory-budget: " << e.what() << '\n';
     return kInvalid;
   }
+  const char* envMaxSize = std::getenv("PCFLOW_CACHE_MAX_SIZE");
+  const bool fromEnv = args.cacheMaxSize.empty() && envMaxSize && *envMaxSize;
+  try {
+    if (!args.cacheMaxSize.empty() || fromEnv)
+      runtimeOptions.cacheMaxBytes = parseBytes(fromEnv ? std::string(envMaxSize) : args.cacheMaxSize);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << (fromEnv ? "PCFLOW_CACHE_MAX_SIZE" : "--cache-max-size") << ": " << e.what() << '\n';
+    return kInvalid;
+  }
   if (!args.noCache) runtimeOptions.cacheDir = args.cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args.cacheDir);
   Runtime runtime(builtinRegistry(), runtimeOptions);
 
@@ -80,7 +91,7 @@ int run(const RunArgs& args) {
   if (!progress) printWarnings(result, std::cerr);
   try {
     const std::filesystem::path root = args.cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args.cacheDir);
-    saveRunHistory(runHistoryPath(root, args.pipeline, args.overrides), result.records());
+    saveRunHistory(runHistoryPath(root, args.pipeline, args.overrides), args.pipeline, result.records());
   } catch (const std::exception& e) {
     std::cerr << "warning: the run's record for `pcflow graph --explain` was not saved: " << e.what() << '\n';
   }
@@ -113,6 +124,9 @@ Command addRunCommand(CLI::App& app) {
   command->add_option("--cache-dir", args->cacheDir, "on-disk cache folder (default: $XDG_CACHE_HOME/pcflow)");
   command->add_flag("--no-cache", args->noCache, "compute every node; read and write no cache");
   command->add_option("--memory-budget", args->memoryBudget, "in-memory cache size, e.g. 512M or 2G");
+  command->add_option("--cache-max-size", args->cacheMaxSize,
+                      "on-disk cache cap, least recently used entries removed first, e.g. 20G; 0: none "
+                      "(default: $PCFLOW_CACHE_MAX_SIZE, else 10G)");
   command->add_flag("--explain", args->explain, "print per node: cache hit or miss, key, time, bytes, notes");
   command->add_flag("--dry-run", args->dryRun, "validate and print the plan without running");
   command->add_flag("--quiet,-q", args->quiet, "do not print the result tables");

@@ -188,7 +188,9 @@ void DiskCache::store(const Digest& key, const CachedOutputs& outputs) const {
   file.commit();
 }
 
-std::vector<DiskCache::Entry> DiskCache::entries() const {
+std::vector<DiskCache::Entry> DiskCache::entries() const { return list(true); }
+
+std::vector<DiskCache::Entry> DiskCache::list(bool named) const {
   std::vector<Entry> result;
   std::error_code error;
   const fs::path objects = namespace_ / "objects";
@@ -200,6 +202,10 @@ std::vector<DiskCache::Entry> DiskCache::entries() const {
     entry.key = item.path().stem().string();
     entry.bytes = item.file_size(error);
     entry.lastUsed = item.last_write_time(error);
+    if (!named) {
+      result.push_back(std::move(entry));
+      continue;
+    }
     // the header alone is enough to name the node
     std::ifstream in(item.path(), std::ios::binary);
     std::string head(4096, '\0');
@@ -282,7 +288,21 @@ DiskCache::GcResult DiskCache::gc(std::optional<std::uintmax_t> maxBytes,
         result.freedBytes += item.file_size(error);
         fs::remove(item.path(), error);
       }
-  auto kept = entries();  // most recent first
+  removeUnused(maxBytes, maxAge, result);
+  return result;
+}
+
+DiskCache::GcResult DiskCache::evict(std::uintmax_t maxBytes) const {
+  GcResult result;
+  removeUnused(maxBytes, std::nullopt, result);
+  return result;
+}
+
+void DiskCache::removeUnused(std::optional<std::uintmax_t> maxBytes, std::optional<std::chrono::seconds> maxAge,
+                             GcResult& result) const {
+  std::error_code error;
+  const auto now = fs::file_time_type::clock::now();
+  auto kept = list(false);  // most recent first
   std::uintmax_t total = 0;
   for (const auto& entry : kept) total += entry.bytes;
   for (auto entry = kept.rbegin(); entry != kept.rend(); ++entry) {
@@ -295,7 +315,6 @@ DiskCache::GcResult DiskCache::gc(std::optional<std::uintmax_t> maxBytes,
       total -= entry->bytes;
     }
   }
-  return result;
 }
 
 DiskCache::GcResult DiskCache::clear() const {

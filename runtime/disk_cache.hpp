@@ -60,10 +60,18 @@ class DiskCache {
   // Removes other builds' namespaces, leftover temp files, entries unused for
   // longer than maxAge, then the least recently used until at most maxBytes remain.
   GcResult gc(std::optional<std::uintmax_t> maxBytes, std::optional<std::chrono::seconds> maxAge) const;
+  // The cap a run keeps (RuntimeOptions::cacheMaxBytes): removes this build's
+  // least recently used entries until at most maxBytes remain.
+  GcResult evict(std::uintmax_t maxBytes) const;
   // Removes every pcflow cache folder under root.
   GcResult clear() const;
 
  private:
+  // This build's entry files, most recently used first; `named` reads each
+  // header for its node's type and id.
+  std::vector<Entry> list(bool named) const;
+  void removeUnused(std::optional<std::uintmax_t> maxBytes, std::optional<std::chrono::seconds> maxAge,
+                    GcResult& result) const;
   std::filesystem::path root_;
   std::filesystem::path namespace_;
 };

@@ -18,7 +18,8 @@ std::filesystem::path runHistoryPath(const std::filesystem::path& cacheRoot, con
   return cacheRoot / "runs" / (hasher.finish().hex().substr(0, 24) + ".json");
 }
 
-void saveRunHistory(const std::filesystem::path& file, const std::vector<NodeRecord>& records) {
+void saveRunHistory(const std::filesystem::path& file, const std::filesystem::path& pipelineFile,
+                    const std::vector<NodeRecord>& records) {
   nlohmann::json nodes = nlohmann::json::array();
   for (const auto& record : records)
     nodes.push_back({{"id", record.id},
@@ -29,7 +30,9 @@ void saveRunHistory(const std::filesystem::path& file, const std::vector<NodeRec
                      {"key", record.key.hex()}});
   std::filesystem::create_directories(file.parent_path());
   AtomicFile out(file);
-  out.stream() << nlohmann::json{{"nodes", nodes}}.dump() << '\n';
+  std::error_code error;
+  const std::string pipeline = std::filesystem::absolute(pipelineFile, error).lexically_normal().string();
+  out.stream() << nlohmann::json{{"pipeline", pipeline}, {"nodes", nodes}}.dump() << '\n';
   out.commit();
 }
 
@@ -56,6 +59,38 @@ std::optional<std::vector<NodeRecord>> loadRunHistory(const std::filesystem::pat
     return std::nullopt;  // a damaged history is no history
   }
   return records;
+}
+
+static std::vector<std::filesystem::path> historyFiles(const std::filesystem::path& cacheRoot) {
+  std::vector<std::filesystem::path> files;
+  std::error_code error;
+  for (const auto& item : std::filesystem::directory_iterator(cacheRoot / "runs", error))
+    if (item.is_regular_file(error) && item.path().extension() == ".json") files.push_back(item.path());
+  return files;
+}
+
+std::size_t pruneRunHistory(const std::filesystem::path& cacheRoot, std::optional<std::chrono::seconds> maxAge) {
+  std::size_t removed = 0;
+  std::error_code error;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  for (const auto& file : historyFiles(cacheRoot)) {
+    bool stale = maxAge && now - std::filesystem::last_write_time(file, error) > *maxAge;
+    if (!stale) {
+      std::ifstream in(file);
+      const auto document = nlohmann::json::parse(in, nullptr, false);
+      stale = !document.is_object() || !document.contains("pipeline") || !document["pipeline"].is_string() ||
+              !std::filesystem::exists(document["pipeline"].get<std::string>(), error);
+    }
+    if (stale && std::filesystem::remove(file, error)) ++removed;
+  }
+  return removed;
+}
+
+std::size_t clearRunHistory(const std::filesystem::path& cacheRoot) {
+  const std::size_t count = historyFiles(cacheRoot).size();
+  std::error_code error;
+  std::filesystem::remove_all(cacheRoot / "runs", error);
+  return count;
 }
 
 }  // namespace pcflow

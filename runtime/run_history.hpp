@@ -1,6 +1,7 @@
 // The last run of each pipeline (with its overrides), kept beside the cache
 // so `pcflow graph --explain` can colour what hit and what ran.
 #pragma once
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,8 +14,15 @@ namespace pcflow {
 // root/runs/<digest of the pipeline's absolute path and the overrides>.json
 std::filesystem::path runHistoryPath(const std::filesystem::path& cacheRoot, const std::filesystem::path& pipelineFile,
                                      const std::vector<std::string>& overrides);
-void saveRunHistory(const std::filesystem::path& file, const std::vector<NodeRecord>& records);
+void saveRunHistory(const std::filesystem::path& file, const std::filesystem::path& pipelineFile,
+                    const std::vector<NodeRecord>& records);
 // nullopt when there is none or it cannot be read.
 std::optional<std::vector<NodeRecord>> loadRunHistory(const std::filesystem::path& file);
+
+// Removes root/runs/*.json files older than maxAge, and those whose pipeline
+// file no longer exists (or that do not say which it is); how many.
+std::size_t pruneRunHistory(const std::filesystem::path& cacheRoot, std::optional<std::chrono::seconds> maxAge);
+// Removes root/runs; how many histories it held.
+std::size_t clearRunHistory(const std::filesystem::path& cacheRoot);
 
 }  // namespace pcflow

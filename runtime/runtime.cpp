@@ -362,6 +362,7 @@ struct Runtime::Run {
       if (disk) {
         try {
           disk->store(record.key, *outputs);
+          stored = true;
         } catch (const std::exception& e) {
           hooks.warn(std::string("could not store the result in the disk cache: ") + e.what());
         }
@@ -400,6 +401,7 @@ struct Runtime::Run {
   std::vector<State> states;
   tbb::task_group group;
   std::atomic<bool> failed{false};
+  std::atomic<bool> stored{false};  // something went into the disk store
   std::mutex errorMutex;
   std::string firstError;
 };
@@ -450,6 +452,14 @@ RunResult Runtime::run(const Pipeline& pipeline, const RunOptions& options) {
         }
     }
   });
+  // after the result read its values: an evicted hit would be recomputed
+  if (run.disk && run.stored && options_.cacheMaxBytes) {
+    try {
+      run.disk->evict(options_.cacheMaxBytes);
+    } catch (const std::exception&) {
+      // the cap is kept after the next run that stores something
+    }
+  }
   result.cancelled_ = cancelRequested_.load();
   result.ok_ = !run.failed.load() && !result.cancelled_;
   result.error_ = run.firstError;

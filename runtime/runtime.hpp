@@ -22,6 +22,9 @@ struct RuntimeOptions {
   std::size_t memoryBudgetBytes = std::size_t{2} << 30;
   // The on-disk store (see defaultCacheDir()); empty: memory only.
   std::filesystem::path cacheDir{};
+  // The disk store's cap: after a run that stored something, least recently
+  // used entries go until the store is within it. 0: no cap.
+  std::uintmax_t cacheMaxBytes = std::uintmax_t{10} << 30;
 };
 
 struct RunOptions {

@@ -66,6 +66,7 @@ TEST_CASE("pcflow cache ls, stats, gc and clear manage the store", "[cli]") {
   REQUIRE(ls.exitCode == 0);
   for (const char* node : {"sample", "knn", "pca", "save"}) CHECK_THAT(ls.out, Catch::Contains(node));
   CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache}).out, Catch::Contains("entries: 8"));
+  CHECK(std::filesystem::exists(work / "cache/runs"));  // the run's record, for `pcflow graph --explain`
   // a namespace left by another build is stale: gc removes it and nothing else of ours
   std::filesystem::create_directories(work / "cache/v1-0123456789abcdef/objects");
   pcflow::test::writeFile(work / "cache/v1-0123456789abcdef/objects/x.entry", "old");
@@ -75,7 +76,8 @@ TEST_CASE("pcflow cache ls, stats, gc and clear manage the store", "[cli]") {
   CHECK_THAT(runCli({"cache", "gc", "--cache-dir", cache, "--max-size", "0"}).out, Catch::Contains("removed 8 entries"));
   CHECK(runCli({"cache", "gc", "--cache-dir", cache, "--max-age", "3x"}).exitCode == 2);
   REQUIRE(runCli({"run", kDemo, "--cache-dir", cache, "--progress", "none", "-q"}, {.cwd = work.path()}).exitCode == 0);
-  CHECK_THAT(runCli({"cache", "clear", "--cache-dir", cache}).out, Catch::Contains("removed 8 entries"));
+  CHECK_THAT(runCli({"cache", "clear", "--cache-dir", cache}).out, Catch::Contains("removed 8 entries") && Catch::Contains("; 1 run records"));
+  CHECK_FALSE(std::filesystem::exists(work / "cache/runs"));
   CHECK(std::filesystem::exists(work / "cache/keep-me"));  // not ours: left alone
 }
 

@@ -159,3 +159,38 @@ TEST_CASE("store: a payload damaged after the hit is recomputed when a node need
   Runtime again(tallyRegistry(), {.cacheDir = cache.path()});
   CHECK(again.run(changed).record("start").outcome == NodeOutcome::diskHit);
 }
+
+TEST_CASE("store: the cap evicts the least recently used entries after a run that stored something", "[runtime][store]") {
+  test::TempDir cache;
+  auto start = [](int value) {
+    return loadPipelineText("pcflow: 1\nnodes:\n  start: { type: Start, params: { value: " + std::to_string(value) + " } }\n",
+                            tallyRegistry());
+  };
+  std::vector<std::filesystem::path> entries;
+  {
+    Runtime uncapped(tallyRegistry(), {.cacheDir = cache.path(), .cacheMaxBytes = 0});
+    for (int value : {1, 2}) {
+      const RunResult result = uncapped.run(start(value));
+      REQUIRE(result.ok());
+      entries.push_back(DiskCache(cache.path()).entryPath(result.record("start").key));
+    }
+  }
+  // the entry for 1 was used longest ago
+  const auto now = std::filesystem::file_time_type::clock::now();
+  std::filesystem::last_write_time(entries[0], now - std::chrono::hours(2));
+  std::filesystem::last_write_time(entries[1], now - std::chrono::hours(1));
+  const auto entryBytes = std::filesystem::file_size(entries[0]);
+  REQUIRE(std::filesystem::file_size(entries[1]) == entryBytes);  // same shape: same size
+
+  Runtime capped(tallyRegistry(), {.cacheDir = cache.path(), .cacheMaxBytes = 2 * entryBytes});
+  const RunResult third = capped.run(start(3));
+  REQUIRE(third.ok());
+  CHECK_FALSE(std::filesystem::exists(entries[0]));
+  CHECK(std::filesystem::exists(entries[1]));
+  CHECK(std::filesystem::exists(DiskCache(cache.path()).entryPath(third.record("start").key)));
+
+  // a run that stores nothing leaves the store alone, over the cap or not
+  Runtime tight(tallyRegistry(), {.cacheDir = cache.path(), .cacheMaxBytes = 1});
+  REQUIRE(tight.run(start(3)).record("start").outcome == NodeOutcome::diskHit);
+  CHECK(std::filesystem::exists(entries[1]));
+}
