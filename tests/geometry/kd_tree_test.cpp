@@ -66,6 +66,7 @@ Hits bruteForce(const std::vector<Vec3>& points, const Vec3& query, Index exclud
   return hits;
 }
 
+// A single query's results (KdTree::knn, radius): indices with their squared distances.
 Hits asHits(std::span<const Index> indices, std::span<const double> sqDists) {
   Hits hits;
   for (std::size_t j = 0; j < indices.size(); ++j) hits.emplace_back(sqDists[j], indices[j]);
