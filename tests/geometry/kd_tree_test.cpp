@@ -66,6 +66,13 @@ Hits bruteForce(const std::vector<Vec3>& points, const Vec3& query, Index exclud
   return hits;
 }
 
+// One query's answer: KdTree's single queries still return the distances.
+Hits asHits(std::span<const Index> indices, std::span<const double> sqDists) {
+  Hits hits;
+  for (std::size_t j = 0; j < indices.size(); ++j) hits.emplace_back(sqDists[j], indices[j]);
+  return hits;
+}
+
 // Point i's list with the squared distances the lists no longer store,
 // recomputed as the search computed them.
 Hits asHits(const std::vector<Vec3>& points, const NeighborLists& lists, std::size_t i) {

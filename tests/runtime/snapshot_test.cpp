@@ -187,7 +187,15 @@ PointCloud largeCloud(bool origins = false) {
   PointCloud cloud = PointCloud(std::move(positions))
                          .with(Column::vectors("normal", std::move(normals)))
                          .with(Column::scalars("dmin", std::move(dmin)));
-  return origins ? cloud.with(Column::scalars("origin", std::move(origin), true)) : cloud;
+  return origins ? cloud.with(Column::typed("origin", 1, std::vector<std::int32_t>(origin.begin(), origin.end())))
+                 : cloud;
+}
+
+// A column of `type` holding `values` (each fits it).
+Column columnOfType(const std::string& name, int width, ColumnType type, const std::vector<double>& values) {
+  ColumnValues typed(type, values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) typed.set(i, values[i]);
+  return Column::fromValues(name, width, std::move(typed));
 }
 
 std::vector<std::size_t> sampledRows(const nlohmann::json& snapshot) {
@@ -214,7 +222,7 @@ PointCloud withColumnChanged(const PointCloud& cloud, const std::string& name,
   for (std::size_t row = 0; row < column.rows(); ++row)
     for (int c = 0; c < column.width(); ++c) values.push_back(column.at(row, c));
   change(values);
-  return cloud.with(Column::fromValues(name, column.width(), column.integer(), std::move(values)));
+  return cloud.with(columnOfType(name, column.width(), column.type(), values));
 }
 
 std::vector<Vec3> normalsOf(const PointCloud& cloud) {
@@ -274,7 +282,7 @@ TEST_CASE("snapshots of clouds over the payload limit see a change at one point"
     }
   }
   SECTION("an integer changed at one point") {
-    const PointCloud labelled = cloud.with(Column::scalars("label", std::vector<double>(kLargePoints, 3), true));
+    const PointCloud labelled = cloud.with(Column::typed("label", 1, std::vector<std::int32_t>(kLargePoints, 3)));
     const nlohmann::json recorded = makeSnapshot(Value::of(labelled), "x.points", SnapshotOptions{}.payloadLimit);
     const std::size_t a = rowAfter(7, sampledRows(recorded), false, labelled);
     const auto differences = check(recorded, withColumnChanged(labelled, "label", [&](auto& v) { v[a] = 4; }));
@@ -333,7 +341,7 @@ TEST_CASE("snapshots of clouds over the payload limit pass changes within the to
         std::vector<double> values;
         for (std::size_t i : order)
           for (int c = 0; c < column.width(); ++c) values.push_back(column.at(i, c));
-        reversed = reversed.with(Column::fromValues(column.name(), column.width(), column.integer(), std::move(values)));
+        reversed = reversed.with(columnOfType(column.name(), column.width(), column.type(), values));
       }
       REQUIRE(compareValues(cloud, reversed, tolerance).equal);
       CHECK(check(snapshot, reversed).empty());
