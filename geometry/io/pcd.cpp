@@ -185,7 +185,7 @@ void readAscii(std::string_view text, const PcdHeader& header, TableBuilder& bui
       if (!scanner.number(value))
         scanner.fail("too few values: the FIELDS line (line " + std::to_string(header.fieldsLine) +
                      ") declares " + std::to_string(values) + " per point");
-      builder.set(i, v, value);
+      builder.setFromText(i, v, value, scanner);
     }
     if (!scanner.atLineEnd())
       scanner.fail("more values than the FIELDS line (line " + std::to_string(header.fieldsLine) +

@@ -10,6 +10,7 @@
 #include <optional>
 #include <ostream>
 #include <string_view>
+#include <utility>
 
 #include "pcflow/geometry/io/format_error.hpp"
 #include "pcflow/geometry/io/read_points.hpp"
@@ -222,7 +223,7 @@ void readAscii(std::string_view text, const PlyHeader& header, const PlyElement&
           }
           if (keep) faces.addFace(corners);
         } else if (isVertex) {
-          builder.set(i, p, value);
+          builder.setFromText(i, p, value, scanner);
         }
       }
       if (!scanner.atLineEnd())
@@ -420,7 +421,7 @@ std::vector<std::string> probePlyColumns(const std::filesystem::path& file) {
 }
 
 void writePly(const PointsView& points, std::ostream& out, PlyEncoding encoding,
-              const std::string& outputName) {
+              const std::string& outputName, const ProgressFn& progress) {
   const std::vector<OutProperty> properties = outProperties(points, outputName);
   const std::size_t pointCount = points.positions.size();
   std::string buffer = "ply\nformat ";
@@ -431,6 +432,7 @@ void writePly(const PointsView& points, std::ostream& out, PlyEncoding encoding,
   buffer += "end_header\n";
 
   constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+  std::size_t reported = 0;
   for (std::size_t i = 0; i < pointCount; ++i) {
     for (std::size_t p = 0; p < properties.size(); ++p) {
       const OutProperty& property = properties[p];
@@ -457,10 +459,12 @@ void writePly(const PointsView& points, std::ostream& out, PlyEncoding encoding,
     if (buffer.size() >= kFlushBytes) {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();
+      if (progress) progress(i + 1 - std::exchange(reported, i + 1));
     }
   }
   out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
   if (!out) throw FormatError(outputName, "writing the PLY data failed");
+  if (progress) progress(pointCount - reported);
 }
 
 }  // namespace pcflow

@@ -348,6 +348,22 @@ void TableBuilder::grow(std::size_t minimum) {
     column.values.resize(capacity_ * static_cast<std::size_t>(column.width));
 }
 
+void TableBuilder::setFromText(std::size_t point, std::size_t value, double x, const TextScanner& scanner) {
+  const ColumnLayout::Target& target = targets_[value];
+  if (target.column >= 0) {
+    const ColumnData& column = table_.columns[static_cast<std::size_t>(target.column)];
+    const ColumnType type = column.values.type();
+    if (isIntegerColumn(type) && !fitsColumnType(x, type)) {
+      std::array<char, 32> digits;
+      const auto written = std::to_chars(digits.data(), digits.data() + digits.size(), x);
+      scanner.fail("value " + std::string(digits.data(), written.ptr) + " does not fit its declared type: column '" +
+                   column.name + "' is " + std::string(columnTypeName(type)) +
+                   (type == ColumnType::u8 ? " (integers 0 to 255)" : " (32-bit integers)"));
+    }
+  }
+  set(point, value, x);
+}
+
 PointTable TableBuilder::take(std::size_t pointCount) {
   table_.positions.resize(pointCount, Vec3::Zero());
   table_.positions.shrink_to_fit();

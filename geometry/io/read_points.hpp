@@ -83,6 +83,8 @@ struct ColumnLayout {
 ColumnLayout layoutColumns(const std::vector<FieldSpec>& fields, bool withPositions,
                            const std::string& file, std::size_t line);
 
+class TextScanner;
+
 // Fills a PointTable value by value through a ColumnLayout.
 class TableBuilder {
  public:
@@ -100,6 +102,12 @@ class TableBuilder {
       column.values.set(point * static_cast<std::size_t>(column.width) + static_cast<std::size_t>(target.component), x);
     }
   }
+  // set() for a number read from text: a text file can write 300, -1, 2.5
+  // or nan for a uchar property, which its u8 column cannot hold (and
+  // converting would be undefined behaviour), so an integer column's value
+  // must fit it exactly; a FormatError at the scanner's line otherwise.
+  // Binary values always fit: their type chose the column's.
+  void setFromText(std::size_t point, std::size_t value, double x, const TextScanner& scanner);
   std::size_t valueCount() const { return targets_.size(); }
   // The table of the first `pointCount` points.
   PointTable take(std::size_t pointCount);
