@@ -34,7 +34,7 @@ static void runWritePoints(NodeContext& context) {
     context.warn("XYZ keeps positions and normals only; the other columns are not written");
   context.throwIfCancelled();
   createOutputFolder(path);
-  context.wrote(writePoints(toPointsView(cloud), path, pointFormat));
+  context.wrote(writePoints(toPointsView(cloud), path, pointFormat, context.progress(cloud.size())));
 }
 
 void addWritePoints(Registry& registry) { registry.add(writePointsSpec(), runWritePoints); }

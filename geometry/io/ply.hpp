@@ -8,6 +8,7 @@
 
 #include "pcflow/geometry/io/point_table.hpp"
 #include "pcflow/geometry/io/read_options.hpp"
+#include "pcflow/geometry/progress.hpp"
 
 namespace pcflow {
 
@@ -33,9 +34,11 @@ enum class PlyEncoding { binary_little_endian, ascii };
 // its own type (u8 uchar, i32 int, f32 float, f64 double). readPly gives the
 // table back exactly, types included. Throws FormatError, calling the output
 // `outputName`, for points it cannot represent (inconsistent column sizes,
-// names with blanks or that collide).
+// names with blanks or that collide). `progress` counts points, each
+// megabyte of output: writing 10^7 points takes seconds, and a cancel
+// thrown from it stops the write.
 void writePly(const PointsView& points, std::ostream& out,
               PlyEncoding encoding = PlyEncoding::binary_little_endian,
-              const std::string& outputName = "PLY output");
+              const std::string& outputName = "PLY output", const ProgressFn& progress = {});
 
 }  // namespace pcflow

@@ -9,17 +9,18 @@
 
 namespace pcflow {
 
-CommittedFile writePoints(const PointsView& points, const std::filesystem::path& file, PointFormat format) {
+CommittedFile writePoints(const PointsView& points, const std::filesystem::path& file, PointFormat format,
+                          const ProgressFn& progress) {
   AtomicFile output(file);
   switch (format) {
     case PointFormat::ply:
-      writePly(points, output.stream(), PlyEncoding::binary_little_endian, file.string());
+      writePly(points, output.stream(), PlyEncoding::binary_little_endian, file.string(), progress);
       break;
     case PointFormat::ply_ascii:
-      writePly(points, output.stream(), PlyEncoding::ascii, file.string());
+      writePly(points, output.stream(), PlyEncoding::ascii, file.string(), progress);
       break;
     case PointFormat::xyz:
-      writeXyz(points, output.stream(), file.string());
+      writeXyz(points, output.stream(), file.string(), progress);
       break;
   }
   return output.commit();

@@ -6,6 +6,7 @@
 
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/geometry/io/point_table.hpp"
+#include "pcflow/geometry/progress.hpp"
 
 namespace pcflow {
 
@@ -13,12 +14,14 @@ enum class PointFormat { ply, ply_ascii, xyz };
 
 // Writes through AtomicFile: on any failure (FormatError "cannot write
 // 'path': ...") the final name keeps whatever it held before. Returns what
-// was committed (size and content hash, for the cache's record).
+// was committed (size and content hash, for the cache's record). `progress`
+// counts points as writePly's; a cancel thrown from it leaves the final
+// name as it was.
 CommittedFile writePoints(const PointsView& points, const std::filesystem::path& file,
-                 PointFormat format = PointFormat::ply);
+                          PointFormat format = PointFormat::ply, const ProgressFn& progress = {});
 inline CommittedFile writePoints(const PointTable& table, const std::filesystem::path& file,
-                                 PointFormat format = PointFormat::ply) {
-  return writePoints(table.view(), file, format);
+                                 PointFormat format = PointFormat::ply, const ProgressFn& progress = {}) {
+  return writePoints(table.view(), file, format, progress);
 }
 
 // Appends the shortest decimal form that reads back as exactly `value`

@@ -5,6 +5,7 @@
 #include <optional>
 #include <ostream>
 #include <string_view>
+#include <utility>
 
 #include "pcflow/geometry/io/format_error.hpp"
 #include "pcflow/geometry/io/read_points.hpp"
@@ -135,7 +136,8 @@ std::vector<std::string> probeXyzColumns(const std::filesystem::path& file,
   return names ? *names : std::vector<std::string>{};
 }
 
-void writeXyz(const PointsView& points, std::ostream& out, const std::string& outputName) {
+void writeXyz(const PointsView& points, std::ostream& out, const std::string& outputName,
+              const ProgressFn& progress) {
   const std::size_t pointCount = points.positions.size();
   const ColumnView* normal = nullptr;
   for (const ColumnView& column : points.columns)
@@ -145,6 +147,7 @@ void writeXyz(const PointsView& points, std::ostream& out, const std::string& ou
                                       std::to_string(pointCount) + " points");
   constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
   std::string buffer;
+  std::size_t reported = 0;
   for (std::size_t i = 0; i < pointCount; ++i) {
     for (int axis = 0; axis < 3; ++axis) {
       if (axis > 0) buffer += ' ';
@@ -160,10 +163,12 @@ void writeXyz(const PointsView& points, std::ostream& out, const std::string& ou
     if (buffer.size() >= kFlushBytes) {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();
+      if (progress) progress(i + 1 - std::exchange(reported, i + 1));
     }
   }
   out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
   if (!out) throw FormatError(outputName, "writing the XYZ data failed");
+  if (progress) progress(pointCount - reported);
 }
 
 std::vector<ColumnData> readColumnsText(const std::filesystem::path& file,

@@ -8,6 +8,7 @@
 
 #include "pcflow/geometry/io/point_table.hpp"
 #include "pcflow/geometry/io/read_options.hpp"
+#include "pcflow/geometry/progress.hpp"
 
 namespace pcflow {
 
@@ -27,8 +28,9 @@ std::vector<std::string> probeXyzColumns(const std::filesystem::path& file,
 // x y z per row, plus nx ny nz when the table has a width-3 "normal" column;
 // other columns are not written (XYZ has no place for them). Shortest
 // round-trip decimal form, so readXyz gives the values back exactly.
+// `progress` as writePly's.
 void writeXyz(const PointsView& points, std::ostream& out,
-              const std::string& outputName = "XYZ output");
+              const std::string& outputName = "XYZ output", const ProgressFn& progress = {});
 
 // A text file of rows aligned with some cloud's points (e.g. bunny100k.normals
 // for bunny100k.xyz), read as the columns `names` give, with the same text
