@@ -69,7 +69,8 @@ class Loader {
     std::string node;
     ParamKind kind;
     std::string path;            // as given
-    std::filesystem::path file;  // absolute, normal: what is compared
+    std::filesystem::path file;  // the directory entry (absoluteNormalPath): what is compared
+    std::filesystem::path opens;  // for a read, the file it opens (links followed)
     SourceLocation where;
   };
   std::map<std::pair<std::string, std::string>, FileUse> fileUses_;
@@ -341,7 +342,8 @@ void Loader::parseParam(const Param& param, const YAML::Node& written, SourceLoc
 
 void Loader::noteFileUse(const PipelineNode& node, const Param& param, const SourceLocation& where) {
   const std::string& path = std::get<std::string>(node.params.at(param.name()));
-  fileUses_[{node.id, param.name()}] = {node.id, param.kind(), path, absoluteNormalPath(path), where};
+  fileUses_[{node.id, param.name()}] = {node.id, param.kind(), path, absoluteNormalPath(path), resolvedPath(path),
+                                        where};
 }
 
 // Two nodes writing one file leave one of the outputs, and both would count
@@ -381,7 +383,8 @@ void Loader::checkFileUses(const Pipeline& pipeline) {
   }
   for (const FileUse* use : uses) {
     if (use->kind != ParamKind::inputPath) continue;
-    const auto writer = firstWriter.find(use->file);
+    auto writer = firstWriter.find(use->file);
+    if (writer == firstWriter.end()) writer = firstWriter.find(use->opens);  // a link to a written file
     if (writer == firstWriter.end() || writer->second->node == use->node || dependsOn(use->node, writer->second->node))
       continue;
     const std::string& writerId = writer->second->node;
@@ -405,6 +408,9 @@ void Loader::checkPath(const Param& param, const std::string& path, const Source
             "relative paths start from the working directory, " + fs::current_path(code).string());
     else if (fs::is_directory(path, code))
       error(where, what + ": '" + path + "' is a folder, not a file");
+    else if (!fs::is_regular_file(path, code))  // opening a FIFO would wait for a writer forever
+      error(where, what + ": '" + path + "' is not a regular file (a FIFO, a device or a socket)",
+            "pcflow reads an input whole and hashes it for the cache: copy the data to a file");
     else if (::access(path.c_str(), R_OK) != 0)
       error(where, what + ": input file '" + path + "' is not readable");
     return;
