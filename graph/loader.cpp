@@ -415,7 +415,10 @@ void Loader::checkPath(const Param& param, const std::string& path, const Source
       error(where, what + ": input file '" + path + "' is not readable");
     return;
   }
-  if (fs::is_directory(path, code)) {
+  // "out/new/" names a folder too, even before it exists: the write would
+  // fail only once everything before it had run
+  const fs::path name = fs::path(path).filename();
+  if (fs::is_directory(path, code) || name.empty() || name == "." || name == "..") {
     error(where, what + ": output '" + path + "' is a folder", "name a file inside it");
     return;
   }

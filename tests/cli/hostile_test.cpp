@@ -120,3 +120,14 @@ TEST_CASE("Ctrl-C while a large file is written stops the write and leaves no fi
   CHECK_FALSE(fs::exists(work / "out/big.ply"));
   CHECK((!fs::exists(work / "out") || fs::is_empty(work / "out")));  // no temp file either
 }
+
+TEST_CASE("an output path ending in a slash is rejected at load, before anything runs", "[cli]") {
+  TempDir work;
+  for (const std::string path : {"out/new/", "out/.", "out/new/.."}) {
+    INFO(path);
+    const auto result = validate(work, twoWriters("a.ply", path));
+    CHECK(result.exitCode == 2);
+    CHECK_THAT(result.err, Catch::Contains("is a folder"));
+  }
+  CHECK_FALSE(fs::exists(work / "out"));
+}
