@@ -6,7 +6,7 @@
 
 using namespace pcflow;
 
-TEST_CASE("a node filed under sources has no required input; AddNoise and AttachColumns are not sources", "[nodes]") {
+TEST_CASE("a node filed under sources has no required input: AddNoise and AttachColumns are not sources", "[nodes]") {
   Registry registry;
   registerBuiltinNodes(registry);
   for (const auto& name : registry.typeNames()) {
