@@ -127,7 +127,8 @@ TEST_CASE("PointCloud: serialize then deserialize gives an equal cloud", "[graph
   const Value back(value.type(), value.type().deserialize(in));
   CHECK(back.digest() == value.digest());
   CHECK(value.typeName() == "PointCloud");
-  CHECK(value.byteSize() == 4 * 3 * 8 + 4 * 3 * 8 + 4 * 8 + 4 * 8);
+  // positions and normals 3 doubles a point, label an i32, curvature a double
+  CHECK(value.byteSize() == 4 * 3 * 8 + 4 * 3 * 8 + 4 * 4 + 4 * 8);
 }
 
 TEST_CASE("PointCloud: the digest changes with any single value, name or column", "[graph]") {
