@@ -1,10 +1,11 @@
 #include "pcflow/nodes/cloud_measures.hpp"
 
+#include <atomic>
 #include <deque>
+#include <memory>
 #include <functional>
 #include <map>
 #include <mutex>
-#include <optional>
 
 #include "pcflow/geometry/bounding_box.hpp"
 #include "pcflow/geometry/spacing.hpp"
@@ -12,46 +13,52 @@
 namespace pcflow::nodes {
 namespace {
 
+// One cloud's measures, each computed once however many nodes ask at once.
+struct Measure {
+  std::once_flag once;
+  double value = 0;
+};
 struct Measures {
-  std::optional<double> spacing, diagonal;
+  Measure spacing, diagonal;
 };
 
 // The measures of the last clouds seen, by positions digest: a handful is
 // enough for one pipeline's clouds, and an entry is two doubles.
 class MeasureMemo {
  public:
-  double get(const PointCloud& cloud, std::optional<double> Measures::*field, const std::function<double()>& compute) {
-    const Digest key = cloud.positionsDigest();
-    {
-      std::lock_guard lock(mutex_);
-      auto found = entries_.find(key);
-      if (found != entries_.end() && found->second.*field) return *(found->second.*field);
-    }
-    const double value = compute();  // outside the lock: a spacing estimate takes a while
+  double get(const PointCloud& cloud, Measure Measures::*field, const std::function<double()>& compute) {
+    std::shared_ptr<Measures> measures = slot(cloud.positionsDigest());
+    Measure& measure = (*measures).*field;
+    // outside the memo's lock: a spacing estimate takes a while, and other
+    // clouds' measures need not wait for it
+    std::call_once(measure.once, [&] {
+      measure.value = compute();
+      computed_.fetch_add(1);
+    });
+    return measure.value;
+  }
+
+  std::size_t computed() const { return computed_.load(); }
+
+ private:
+  std::shared_ptr<Measures> slot(const Digest& key) {
     std::lock_guard lock(mutex_);
-    ++computed_;
     auto [entry, inserted] = entries_.try_emplace(key);
     if (inserted) {
+      entry->second = std::make_shared<Measures>();
       order_.push_back(key);
       if (order_.size() > kCapacity) {
         entries_.erase(order_.front());
         order_.pop_front();
       }
     }
-    entry->second.*field = value;
-    return value;
+    return entry->second;
   }
 
-  std::size_t computed() {
-    std::lock_guard lock(mutex_);
-    return computed_;
-  }
-
- private:
   static constexpr std::size_t kCapacity = 64;
-  std::size_t computed_ = 0;
+  std::atomic<std::size_t> computed_{0};
   std::mutex mutex_;
-  std::map<Digest, Measures> entries_;
+  std::map<Digest, std::shared_ptr<Measures>> entries_;
   std::deque<Digest> order_;
 };
 

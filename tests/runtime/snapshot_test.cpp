@@ -383,7 +383,7 @@ TEST_CASE("snapshots of frames and neighbor lists over the payload limit see a c
   for (auto& eigenvalues : noisy.eigenvalues) eigenvalues *= 1 + 0.5e-9;
   CHECK(checkFrames(noisy).empty());
 
-  NeighborLists neighbors;
+  Neighbors neighbors;
   neighbors.offsets.push_back(0);
   for (std::size_t i = 0; i < kLargePoints; ++i) {
     for (std::size_t k = 1; k <= 4; ++k) neighbors.indices.push_back(static_cast<Index>((i + k) % kLargePoints));
@@ -391,11 +391,11 @@ TEST_CASE("snapshots of frames and neighbor lists over the payload limit see a c
   }
   const nlohmann::json lists = makeSnapshot(Value::of(neighbors), "knn.neighbors", SnapshotOptions{}.payloadLimit);
   REQUIRE(lists.contains("fingerprint"));
-  auto checkLists = [&](const NeighborLists& changed) {
+  auto checkLists = [&](const Neighbors& changed) {
     return compareWithSnapshot(lists, Value::of(changed), test::testRegistry());
   };
   CHECK(checkLists(neighbors).empty());
-  NeighborLists other = neighbors;
+  Neighbors other = neighbors;
   other.indices[4 * a + 2] = static_cast<Index>(b);
   CHECK_FALSE(checkLists(other).empty());
 }
