@@ -305,7 +305,7 @@ TEST_CASE("viewerLayer: a point table's positions and columns", "[viewer]") {
   CHECK(layer.positions == table.positions);
   REQUIRE(layer.columns.size() == 1);
   CHECK(layer.columns[0].width == 3);
-  CHECK(layer.columns[0].values == table.columns[0].values);
+  CHECK(layer.columns[0].values == table.columns[0].values.toDoubles());
 }
 
 // ---- in a real browser -------------------------------------------------------

@@ -145,7 +145,7 @@ TEST_CASE("the real files' extra columns hold what their headers say", "[io]") {
     const ColumnData* intensity = table.find("intensity");
     REQUIRE(confidence);
     REQUIRE(intensity);
-    CHECK_FALSE(confidence->integer);  // property float
+    CHECK(confidence->type() == ColumnType::f32);  // property float
     CHECK(confidence->values.size() == 1889);
     CHECK(confidence->values[0] == 0.850855);  // the first vertex line's 4th and 5th values
     CHECK(intensity->values[0] == 0.5);

@@ -32,7 +32,7 @@ TEST_CASE("a point file gets its sibling .normals, and a .normals file gives its
     CHECK(clouds[0].name == "scan.xyz");
     const ColumnData* normal = column(clouds[0].table, "normal");
     REQUIRE(normal);
-    CHECK(normal->values == std::vector<double>{0, 0, 1, 0, 1, 0});
+    CHECK(normal->values.toDoubles() == std::vector<double>{0, 0, 1, 0, 1, 0});
     CHECK_THAT(clouds[0].notes.at(0), Contains("scan.normals"));
   }
   // a sibling with another row count is left out, with a warning
