@@ -127,7 +127,7 @@ TEST_CASE("PointCloud: serialize then deserialize gives an equal cloud", "[graph
   const Value back(value.type(), value.type().deserialize(in));
   CHECK(back.digest() == value.digest());
   CHECK(value.typeName() == "PointCloud");
-  CHECK(value.byteSize() == 4 * 3 * 8 + 4 * 3 * 8 + 4 * 8 + 4 * 8);
+  CHECK(value.byteSize() == 4 * 3 * 8 + 4 * 3 * 8 + 4 * 4 + 4 * 8);  // label is i32
 }
 
 TEST_CASE("PointCloud: the digest changes with any single value, name or column", "[graph]") {

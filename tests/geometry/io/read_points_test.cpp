@@ -147,7 +147,7 @@ TEST_CASE("the real files' extra columns hold what their headers say", "[io]") {
     REQUIRE(intensity);
     CHECK(confidence->type() == ColumnType::f32);  // property float
     CHECK(confidence->values.size() == 1889);
-    CHECK(confidence->values[0] == 0.850855);  // the first vertex line's 4th and 5th values
+    CHECK(confidence->values[0] == 0.850855f);  // the first vertex line's 4th and 5th values
     CHECK(intensity->values[0] == 0.5);
   }
   SECTION("kitten.xyz carries unit normals") {

@@ -58,7 +58,7 @@ TEST_CASE("a table the writer rejects leaves the older file and no temp file", "
   table.columns[1].values.resize(1);  // one label short
   const FormatError error = formatErrorOf([&] { writePoints(table, file); });
   CHECK(error.file() == file.string());
-  CHECK_THAT(error.what(), Contains("column 'label' has 1 values"));
+  CHECK_THAT(error.what(), Contains("column 'label' has 1 rows for 2 points"));
   CHECK(readFile(file) == "previous run");
   CHECK(dir.entries() == std::vector<std::string>{"out.ply"});
 }
