@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/pipeline.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 
@@ -578,7 +579,6 @@ void Loader::order(Pipeline& pipeline) {
 }
 
 void Loader::checkColumns(Pipeline& pipeline) {
-  const std::string cloudType(typeOf<PointCloud>().name());
   for (auto& node : pipeline.nodes) {
     const NodeSpec& spec = node.spec();
     auto columnsOf = [&](const Wire& wire) -> std::optional<std::vector<std::string>> {
@@ -591,6 +591,7 @@ void Loader::checkColumns(Pipeline& pipeline) {
       if (input.options.needsFor)
         for (auto& name : input.options.needsFor(node.params)) needs.push_back(std::move(name));
       if (needs.empty() || !node.inputs.count(input.name)) continue;
+      const bool mesh = input.type->name() == typeOf<Mesh>().name();
       for (const auto& wire : node.inputs.at(input.name)) {
         const auto columns = columnsOf(wire);
         if (!columns) continue;  // unknown until run: checked by the node
@@ -599,16 +600,16 @@ void Loader::checkColumns(Pipeline& pipeline) {
             std::string present;
             for (const auto& c : *columns) present += (present.empty() ? "" : ", ") + c;
             error(wire.where,
-                  "input '" + input.name + "' of node '" + node.id + "' (" + spec.type() + ") needs column '" +
-                      needed + "', but '" + wire.node + "." + wire.port + "' carries " +
-                      (present.empty() ? "no columns" : "only [" + present + "]"),
-                  needed == "normal" ? "estimate normals first, e.g. with a PCAFrame node"
-                                     : "compute '" + needed + "' upstream");
+                  "input '" + input.name + "' of node '" + node.id + "' (" + spec.type() + ") needs " +
+                      (mesh ? "vertex column '" : "column '") + needed + "', but '" + wire.node + "." + wire.port +
+                      "' carries " + (present.empty() ? "no columns" : "only [" + present + "]"),
+                  needed == "normal" && !mesh ? "estimate normals first, e.g. with a PCAFrame node"
+                                              : "compute '" + needed + "' upstream");
           }
       }
     }
     for (const auto& output : spec.outputs()) {
-      if (output.typeName() != cloudType) continue;
+      if (!output.carriesColumns()) continue;
       std::optional<std::vector<std::string>> columns = std::vector<std::string>{};
       if (const PortSpec* passed = spec.passedInput(output)) {
         auto wires = node.inputs.find(passed->name);

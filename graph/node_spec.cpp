@@ -3,7 +3,14 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pcflow/graph/mesh.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+
 namespace pcflow {
+
+bool PortSpec::carriesColumns() const {
+  return type->name() == typeOf<PointCloud>().name() || type->name() == typeOf<Mesh>().name();
+}
 
 NodeSpec::NodeSpec(std::string type, std::string summary)
     : type_(std::move(type)), summary_(std::move(summary)) {}

@@ -11,14 +11,16 @@
 
 namespace pcflow {
 
+// `needs`, `needsFor` and `adds` name a PointCloud port's columns, or a Mesh
+// port's vertex columns; the loader follows both kinds along the wires.
 struct PortOptions {
-  std::vector<std::string> needs{};  // PointCloud columns the input must carry
+  std::vector<std::string> needs{};  // columns the input must carry
   // Columns needed under some parameters only (CurvatureEstimator's methods
   // that read oriented normals), checked at load time like `needs`.
   std::function<std::vector<std::string>(const ParamValues&)> needsFor{};
-  std::vector<std::string> adds{};   // PointCloud columns the output adds
+  std::vector<std::string> adds{};   // columns the output adds
   // The input whose columns flow through to this output. Empty: the input of
-  // the same name, when there is one of type PointCloud.
+  // the same name, when there is one of the output's type.
   std::string passes{};
   bool optional = false;  // an input that may stay unwired
   bool multiple = false;  // an input that takes a list of wires
@@ -31,12 +33,15 @@ struct PortSpec {
   PortOptions options;
 
   std::string typeName() const { return std::string(type->name()); }
+  // Whether the port's values carry named columns (PortOptions::needs, adds):
+  // a PointCloud's columns, a Mesh's vertex columns.
+  bool carriesColumns() const;
 };
 
 // Columns an output will carry, computed before anything runs from the
 // node's parameters and the columns of its passed input (nullopt when those
-// are unknown): ReadPoints reads the file header, AttachColumns adds the
-// columns it names. Returns nullopt when it cannot tell; throws
+// are unknown): ReadPoints and ReadMesh read the file header, AttachColumns
+// adds the columns it names. Returns nullopt when it cannot tell; throws
 // std::exception when the parameters are unusable (a missing file), which the
 // loader reports as a pipeline error.
 using ColumnProbe = std::function<std::optional<std::vector<std::string>>(

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "pcflow/graph/column_list.hpp"
 #include "pcflow/graph/compare_util.hpp"
 
 namespace pcflow {
@@ -84,24 +85,14 @@ PointCloud::PointCloud(std::shared_ptr<const std::vector<Vec3>> positions, std::
   for (auto& column : columns) *this = with(std::move(column));
 }
 
-std::vector<std::string> PointCloud::columnNames() const {
-  std::vector<std::string> names;
-  for (const auto& column : columns_) names.push_back(column.name());
-  return names;
-}
+std::vector<std::string> PointCloud::columnNames() const { return pcflow::columnNames(columns_); }
 
-const Column* PointCloud::find(std::string_view name) const {
-  for (const auto& column : columns_)
-    if (column.name() == name) return &column;
-  return nullptr;
-}
+const Column* PointCloud::find(std::string_view name) const { return findColumn(columns_, name); }
 
 const Column& PointCloud::column(std::string_view name) const {
   if (const Column* found = find(name)) return *found;
-  std::string present;
-  for (const auto& column : columns_) present += (present.empty() ? "" : ", ") + column.name();
-  throw std::invalid_argument("the cloud has no column '" + std::string(name) + "' (it has: " +
-                              (present.empty() ? "none" : present) + ")");
+  throw std::invalid_argument("the cloud has no column '" + std::string(name) + "' (it has: " + listColumns(columns_) +
+                              ")");
 }
 
 std::span<const double> PointCloud::scalars(std::string_view name) const {
@@ -120,12 +111,7 @@ PointCloud PointCloud::with(Column column) const {
                                 std::to_string(column.rows()) + " rows; the cloud has " +
                                 std::to_string(size()) + " points");
   PointCloud result = *this;
-  auto at = std::lower_bound(result.columns_.begin(), result.columns_.end(), column.name(),
-                             [](const Column& c, const std::string& name) { return c.name() < name; });
-  if (at != result.columns_.end() && at->name() == column.name())
-    *at = std::move(column);
-  else
-    result.columns_.insert(at, std::move(column));
+  putColumn(result.columns_, std::move(column));
   return result;
 }
 
@@ -155,47 +141,18 @@ const TypeInfo& typeOf<PointCloud>() {
 Digest digestValue(const PointCloud& cloud) {
   Hasher hasher;
   hasher.text("PointCloud").u64(cloud.size()).array(cloud.positions());
-  for (const auto& column : cloud.columns()) {
-    hasher.text(column.name()).u64(static_cast<std::uint64_t>(column.width()))
-        .u64(static_cast<std::uint64_t>(column.type())).bytes(column.data(), column.byteSize());
-  }
+  hashColumns(hasher, cloud.columns());
   return hasher.finish();
 }
 
 void serializeValue(const PointCloud& cloud, ByteWriter& out) {
   out.array(cloud.positions());
-  out.put<std::uint64_t>(cloud.columns().size());
-  for (const auto& column : cloud.columns()) {
-    out.text(column.name());
-    out.put<std::int32_t>(column.width());
-    out.put<std::uint8_t>(static_cast<std::uint8_t>(column.type()));
-    out.put<std::uint64_t>(column.byteSize() / columnTypeSize(column.type()));
-    out.append(column.data(), column.byteSize());
-  }
-}
-
-static ColumnValues readColumnValues(ByteReader& in, std::uint8_t typeCode) {
-  switch (typeCode) {
-    case static_cast<std::uint8_t>(ColumnType::u8): return ColumnValues(in.array<std::uint8_t>());
-    case static_cast<std::uint8_t>(ColumnType::i32): return ColumnValues(in.array<std::int32_t>());
-    case static_cast<std::uint8_t>(ColumnType::f32): return ColumnValues(in.array<float>());
-    case static_cast<std::uint8_t>(ColumnType::f64): return ColumnValues(in.array<double>());
-    default: throw CorruptData("unknown column type code " + std::to_string(typeCode));
-  }
+  writeColumns(cloud.columns(), out);
 }
 
 std::shared_ptr<const void> deserializeValue(TypeTag<PointCloud>, ByteReader& in) {
   auto positions = std::make_shared<const std::vector<Vec3>>(in.array<Vec3>());
-  const auto columnCount = in.get<std::uint64_t>();
-  std::vector<Column> columns;
-  for (std::uint64_t c = 0; c < columnCount; ++c) {
-    std::string name = in.text();
-    const auto width = in.get<std::int32_t>();
-    ColumnValues values = readColumnValues(in, in.get<std::uint8_t>());
-    if (width < 1 || values.size() != positions->size() * static_cast<std::size_t>(width))
-      throw CorruptData("column '" + name + "' does not match the point count");
-    columns.push_back(Column::fromValues(std::move(name), width, std::move(values)));
-  }
+  std::vector<Column> columns = readColumns(in, positions->size(), "point");
   return std::make_shared<const PointCloud>(std::move(positions), std::move(columns));
 }
 

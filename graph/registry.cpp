@@ -35,9 +35,8 @@ static void checkSpec(const NodeSpec& spec) {
   for (const auto* ports : {&spec.inputs(), &spec.outputs()})
     for (const auto& port : *ports) {
       if (!isIdentifier(port.name)) fail("port name '" + port.name + "' must be an identifier");
-      const bool cloud = port.type->name() == typeOf<PointCloud>().name();
-      if (!cloud && (!port.options.needs.empty() || !port.options.adds.empty()))
-        fail("port '" + port.name + "' is not a PointCloud: it cannot need or add columns");
+      if (!port.carriesColumns() && (!port.options.needs.empty() || !port.options.adds.empty()))
+        fail("port '" + port.name + "' is not a PointCloud or a Mesh: it cannot need or add columns");
     }
   for (const auto& output : spec.outputs())
     if (!output.options.passes.empty() && !spec.findInput(output.options.passes))

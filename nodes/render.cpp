@@ -43,7 +43,9 @@ static NodeSpec renderSpec() {
                  .allowAuto("2 point spacings (estimated on at most 100k points)")
                  .def("auto")
                  .doc("the diameter of a point's disk: pixels (a plain number), `N spacing`, or a length in N diagonal"))
-      .param(Param::choice("shading", {"smooth", "flat"}).def("smooth").doc("meshes: per-vertex or per-face normals"))
+      .param(Param::choice("shading", {"smooth", "flat"}).def("smooth").doc(
+          "meshes: per-vertex normals (the mesh's vertex column `normal` when it has one, else area-weighted face "
+          "normals) or per-face normals"))
       .param(Param::boolean("wireframe").def(false).doc("meshes: draw every edge"))
       .param(Param::boolean("boundary").def(true).doc("meshes: draw the edges of holes and borders in red"))
       .param(Param::boolean("draw_points").def(true).doc(
@@ -105,7 +107,7 @@ std::optional<std::vector<double>> columnComponent(const PointCloud& cloud, cons
 // one when the mesh has as many vertices as the cloud has points.
 std::vector<Rgb> meshVertexColors(const Mesh& mesh, const std::vector<Rgb>& pointColors) {
   std::vector<Rgb> colors(mesh.vertexCount());
-  const std::vector<Index>& origin = mesh.origin();
+  const auto origin = mesh.origin();
   if (origin.empty() && mesh.vertexCount() != pointColors.size())
     throw std::invalid_argument("color: the mesh has " + std::to_string(mesh.vertexCount()) +
                                 " vertices and no origin mapping onto the " + std::to_string(pointColors.size()) +
@@ -126,9 +128,9 @@ std::vector<Rgb> meshVertexColors(const Mesh& mesh, const std::vector<Rgb>& poin
 // not taken for holes and smooth shading averages across them.
 std::vector<std::array<Index, 3>> facesOnOriginalVertices(const Mesh& mesh) {
   std::vector<std::array<Index, 3>> faces = mesh.triangles();
-  const std::vector<Index>& origin = mesh.origin();
+  const auto origin = mesh.origin();
   if (origin.empty()) return faces;
-  std::unordered_map<Index, Index> first;  // origin index -> its first vertex
+  std::unordered_map<std::int32_t, Index> first;  // origin index -> its first vertex
   std::vector<Index> canonical(origin.size());
   for (std::size_t v = 0; v < origin.size(); ++v)
     canonical[v] = first.try_emplace(origin[v], static_cast<Index>(v)).first->second;
@@ -171,7 +173,13 @@ static void runRender(NodeContext& context) {
     vertices = mesh->vertices();
     triangles = facesOnOriginalVertices(*mesh);
     if (colors && !context.boolean("draw_points")) vertexColors = meshVertexColors(*mesh, colors->colors);
-    scene.meshes.push_back({.data = {.positions = vertices, .faces = triangles, .vertexColors = vertexColors},
+    const Column* normals = mesh->findVertexColumn("normal");
+    const std::span<const Vec3> vertexNormals =
+        normals && normals->width() == 3 ? normals->vec3() : std::span<const Vec3>();
+    scene.meshes.push_back({.data = {.positions = vertices,
+                                     .faces = triangles,
+                                     .vertexNormals = vertexNormals,
+                                     .vertexColors = vertexColors},
                             .style = {.shading = context.text("shading") == "flat" ? MeshShading::flat : MeshShading::smooth,
                                       .wireframe = context.boolean("wireframe"),
                                       .boundary = context.boolean("boundary")}});

@@ -14,6 +14,7 @@ TriangleMesh readMesh(const std::filesystem::path& file) {
 TriangleMesh triangulate(PointTable table) {
   TriangleMesh mesh;
   mesh.vertices = std::move(table.positions);
+  mesh.vertexColumns = std::move(table.columns);
   mesh.warnings = std::move(table.warnings);
   std::size_t degenerate = 0;
   for (std::size_t f = 0; f < table.faceCount(); ++f) {

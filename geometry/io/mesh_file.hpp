@@ -1,6 +1,7 @@
 // Triangle meshes from point files that carry faces (PLY, OFF, OBJ), as
 // plain arrays: the same readers as readPoints, so vertices keep the file's
-// order and count.
+// order and count, and their attributes (normals, colours, any other PLY
+// vertex property) the columns readPoints gives them.
 #pragma once
 #include <array>
 #include <filesystem>
@@ -15,6 +16,7 @@ namespace pcflow {
 struct TriangleMesh {
   std::vector<Vec3> vertices;
   std::vector<std::array<Index, 3>> triangles;  // polygons are fanned into triangles
+  std::vector<ColumnData> vertexColumns;        // one row per vertex, named as readPoints names them
   std::vector<std::string> warnings;            // faces dropped as non-manifold, ...
 };
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pcflow/graph/diagnostics.hpp"
+#include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/pipeline.hpp"
 #include "pcflow/graph/point_cloud.hpp"
@@ -26,9 +27,14 @@ inline void doNothing(NodeContext&) {}
 // Merge         clouds (a list of wires) -> points
 // Sink          points -> nothing; a required `label`
 // Report        table  -> nothing
+// MeshSource    -> mesh (no vertex columns)
+// NormalMesh    -> mesh (+normal)
+// SmoothMesh    mesh -> mesh (passes its input's vertex columns)
+// ShadeMesh     mesh needing vertex `normal` -> nothing
 inline Registry graphTestRegistry() {
   Registry registry;
   const TypeInfo& cloud = typeOf<PointCloud>();
+  const TypeInfo& mesh = typeOf<Mesh>();
   const TypeInfo& neighbors = typeOf<Neighbors>();
   registry.add(NodeSpec("Source", "points without columns")
                    .category("sources")
@@ -82,6 +88,18 @@ inline Registry graphTestRegistry() {
   registry.add(NodeSpec("Report", "table sink")
                    .category("sinks")
                    .input("table", typeOf<Table>()),
+               doNothing);
+  registry.add(NodeSpec("MeshSource", "a mesh without vertex columns").category("sources").output("mesh", mesh),
+               doNothing);
+  registry.add(NodeSpec("NormalMesh", "a mesh with vertex normals")
+                   .category("sources")
+                   .output("mesh", mesh, {.adds = {"normal"}}),
+               doNothing);
+  registry.add(NodeSpec("SmoothMesh", "moves vertices, keeps columns").input("mesh", mesh).output("mesh", mesh),
+               doNothing);
+  registry.add(NodeSpec("ShadeMesh", "needs vertex normals")
+                   .category("sinks")
+                   .input("mesh", mesh, {.needs = {"normal"}}),
                doNothing);
   return registry;
 }

@@ -544,6 +544,31 @@ TEST_CASE("loader: a node needing a column fails when nothing upstream adds it",
   }
 }
 
+TEST_CASE("loader: a mesh input needing vertex normals fails on a mesh without them", "[graph]") {
+  const Diagnostic error = onlyError(yaml({
+      "pcflow: 1",
+      "nodes:",
+      "  raw: { type: MeshSource }",
+      "  smooth: { type: SmoothMesh, in: { mesh: raw } }",
+      "  shade: { type: ShadeMesh, in: { mesh: smooth } }",
+  }));
+  CHECK(error.message ==
+        "input 'mesh' of node 'shade' (ShadeMesh) needs vertex column 'normal', but 'smooth.mesh' carries no columns");
+  CHECK(error.hint == "compute 'normal' upstream");
+  // a mesh that has them passes them through
+  const Pipeline pipeline = loadPipelineText(yaml({
+                                                 "pcflow: 1",
+                                                 "nodes:",
+                                                 "  raw: { type: NormalMesh }",
+                                                 "  smooth: { type: SmoothMesh, in: { mesh: raw } }",
+                                                 "  shade: { type: ShadeMesh, in: { mesh: smooth } }",
+                                             }),
+                                             registry());
+  const auto& columns = pipeline.node("smooth").outputColumns.at("mesh");
+  REQUIRE(columns.has_value());
+  CHECK(*columns == std::vector<std::string>{"normal"});
+}
+
 TEST_CASE("loader: a needed column is found when any upstream node adds it", "[graph]") {
   for (const std::string& upstream : {
            std::string("  raw: { type: NormalSource }"),

@@ -81,7 +81,7 @@ TEST_CASE("Registry: schemas that contradict themselves are refused", "[graph]")
                     Catch::Contains("port name 'out put' must be an identifier"));
   CHECK_THROWS_WITH(
       registry.add(NodeSpec("Needs", "x").input("neighbors", typeOf<Neighbors>(), {.needs = {"normal"}}), noRun),
-      "node type Needs: port 'neighbors' is not a PointCloud: it cannot need or add columns");
+      "node type Needs: port 'neighbors' is not a PointCloud or a Mesh: it cannot need or add columns");
   CHECK_THROWS_WITH(registry.add(NodeSpec("Adds", "x").output("table", typeOf<Table>(), {.adds = {"x"}}), noRun),
                     Catch::Contains("cannot need or add columns"));
   CHECK_THROWS_WITH(
@@ -92,6 +92,12 @@ TEST_CASE("Registry: schemas that contradict themselves are refused", "[graph]")
   CHECK_THROWS_WITH(registry.add(minimal("NoRun"), RunFn{}), "node type NoRun: no run function");
   // nothing half-registered
   CHECK(registry.typeNames().empty());
+}
+
+TEST_CASE("Registry: a Mesh port needs and adds vertex columns", "[graph]") {
+  Registry registry;
+  CHECK_NOTHROW(registry.add(NodeSpec("MeshNeeds", "x").input("mesh", typeOf<Mesh>(), {.needs = {"normal"}}), noRun));
+  CHECK_NOTHROW(registry.add(NodeSpec("MeshAdds", "x").output("mesh", typeOf<Mesh>(), {.adds = {"quality"}}), noRun));
 }
 
 TEST_CASE("NodeSpec: duplicate ports and parameters are schema bugs", "[graph]") {

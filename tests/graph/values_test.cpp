@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pcflow/graph/column_list.hpp"
 #include "pcflow/graph/frames.hpp"
 #include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/neighbors.hpp"
@@ -73,7 +74,28 @@ Frames twoFrames() {
 
 const std::vector<Vec3> kTetrahedron = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
 
-Mesh singleTriangle() { return Mesh::fromArrays(kTetrahedron, {{0, 1, 2}}, {7, 8, 9, 10}); }
+Mesh singleTriangle() { return Mesh::fromArrays(kTetrahedron, {{0, 1, 2}}, {.origin = {7, 8, 9, 10}}); }
+
+std::vector<std::int32_t> originOf(const Mesh& mesh) { return {mesh.origin().begin(), mesh.origin().end()}; }
+
+// `mesh` with a vertex column of each type and a face column.
+Mesh withColumns(const Mesh& mesh) {
+  const std::size_t n = mesh.vertexCount();
+  std::vector<Vec3> normals(n);
+  std::vector<std::uint8_t> colors(3 * n);
+  std::vector<float> quality(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    normals[v] = Vec3(std::sin(v + 1.0), std::cos(v + 1.0), 0);
+    for (std::size_t c = 0; c < 3; ++c) colors[3 * v + c] = static_cast<std::uint8_t>(40 * v + c);
+    quality[v] = 0.25f * static_cast<float>(v);
+  }
+  std::vector<std::int32_t> labels(mesh.faceCount());
+  for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = static_cast<std::int32_t>(f) - 1;
+  return mesh.withVertexColumn(Column::vectors("normal", normals))
+      .withVertexColumn(Column::typed("color", 3, colors))
+      .withVertexColumn(Column::typed("quality", 1, quality))
+      .withFaceColumn(Column::typed("labels", 1, labels));
+}
 
 // The four outward-facing triangles of kTetrahedron: a closed surface.
 Mesh closedTetrahedron() { return Mesh::fromArrays(kTetrahedron, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}); }
@@ -278,7 +300,9 @@ TEST_CASE("Mesh: fromArrays keeps vertices, triangles and origin", "[graph]") {
   std::array<Index, 3> corners = mesh.triangles()[0];
   std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
   CHECK(corners == std::array<Index, 3>{0, 1, 2});
-  CHECK(mesh.origin() == std::vector<Index>{7, 8, 9, 10});
+  CHECK(originOf(mesh) == std::vector<std::int32_t>{7, 8, 9, 10});
+  REQUIRE(mesh.findVertexColumn("origin"));
+  CHECK(mesh.findVertexColumn("origin")->type() == ColumnType::i32);
 }
 
 TEST_CASE("Mesh: fromArrays rejects what OpenMesh cannot hold", "[graph]") {
@@ -287,8 +311,13 @@ TEST_CASE("Mesh: fromArrays rejects what OpenMesh cannot hold", "[graph]") {
   // a third face on edge 0-1 would make it non-manifold
   CHECK_THROWS_WITH(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}, {1, 0, 3}, {0, 1, 3}}),
                     Catch::Contains("would make the mesh non-manifold"));
-  CHECK_THROWS_WITH(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}}, {1, 2}),
+  CHECK_THROWS_WITH(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}}, {.origin = {1, 2}}),
                     "mesh origin has 2 entries for 4 vertices");
+  CHECK_THROWS_WITH(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}},
+                                     {.vertexColumns = {Column::scalars("quality", {1, 2, 3})}}),
+                    "vertex column 'quality' has 3 rows; the mesh has 4 vertices");
+  CHECK_THROWS_WITH(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}}, {.faceColumns = {Column::scalars("area", {1, 2})}}),
+                    "face column 'area' has 2 rows; the mesh has 1 faces");
 }
 
 TEST_CASE("Mesh: boundary loops count the borders and holes", "[graph]") {
@@ -312,7 +341,7 @@ TEST_CASE("Mesh: serialize then deserialize gives an equal mesh and digest", "[g
     const Mesh back = readBack<Mesh>(bytesOf(mesh));
     CHECK(back.vertices() == mesh.vertices());
     CHECK(back.triangles() == mesh.triangles());
-    CHECK(back.origin() == mesh.origin());
+    CHECK(originOf(back) == originOf(mesh));
     CHECK(digestValue(back) == digestValue(mesh));
     CHECK(compareValues(mesh, back, {}).equal);
   }
@@ -322,10 +351,10 @@ TEST_CASE("Mesh: the digest changes with any vertex, face or origin", "[graph]")
   const Digest reference = digestValue(singleTriangle());
   std::vector<Vec3> moved = kTetrahedron;
   moved[3].x() = 1e-9;  // even a vertex no face uses
-  CHECK(digestValue(Mesh::fromArrays(moved, {{0, 1, 2}}, {7, 8, 9, 10})) != reference);
-  CHECK(digestValue(Mesh::fromArrays(kTetrahedron, {{0, 2, 1}}, {7, 8, 9, 10})) != reference);  // orientation
-  CHECK(digestValue(Mesh::fromArrays(kTetrahedron, {{0, 1, 3}}, {7, 8, 9, 10})) != reference);
-  CHECK(digestValue(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}}, {7, 8, 9, 11})) != reference);
+  CHECK(digestValue(Mesh::fromArrays(moved, {{0, 1, 2}}, {.origin = {7, 8, 9, 10}})) != reference);
+  CHECK(digestValue(Mesh::fromArrays(kTetrahedron, {{0, 2, 1}}, {.origin = {7, 8, 9, 10}})) != reference);  // orientation
+  CHECK(digestValue(Mesh::fromArrays(kTetrahedron, {{0, 1, 3}}, {.origin = {7, 8, 9, 10}})) != reference);
+  CHECK(digestValue(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}}, {.origin = {7, 8, 9, 11}})) != reference);
   CHECK(digestValue(Mesh::fromArrays(kTetrahedron, {{0, 1, 2}})) != reference);
 }
 
@@ -344,31 +373,51 @@ TEST_CASE("Mesh: truncated or inconsistent bytes throw CorruptData", "[graph]") 
   CHECK_THROWS_WITH(readBack<Mesh>(withCorner(2, 99)), Catch::StartsWith("stored mesh is invalid"));
   // a repeated corner once aborted the process inside OpenMesh
   CHECK_THROWS_WITH(readBack<Mesh>(withCorner(2, 0)), Catch::Contains("repeats a vertex"));
-  // an origin of 2 entries for 4 vertices
-  ByteWriter origin;
-  origin.array(std::span<const Index>(std::vector<Index>{7, 8}));
-  const std::string shortOrigin = bytes.substr(0, bytes.size() - (8 + 4 * sizeof(Index))) + origin.bytes();
-  CHECK_THROWS_WITH(readBack<Mesh>(shortOrigin), "stored mesh is invalid: mesh origin has 2 entries for 4 vertices");
+  checkTruncationsThrow(withColumns(singleTriangle()));
+
+  // columns that do not fit the mesh, written as a (corrupt) cache entry would hold them
+  auto stored = [](std::vector<Column> vertexColumns, std::vector<Column> faceColumns) {
+    ByteWriter out;
+    out.array(std::span<const Vec3>(kTetrahedron));
+    out.array(std::span<const std::array<Index, 3>>(std::vector<std::array<Index, 3>>{{0, 1, 2}}));
+    writeColumns(vertexColumns, out);
+    writeColumns(faceColumns, out);
+    return out.release();
+  };
+  const Column normal = Column::vectors("normal", std::vector<Vec3>(4, Vec3(0, 0, 1)));
+  CHECK_NOTHROW(readBack<Mesh>(stored({normal}, {Column::typed<std::int32_t>("label", 1, {5})})));
+  CHECK_THROWS_WITH(readBack<Mesh>(stored({Column::typed<std::int32_t>("origin", 1, {7, 8})}, {})),
+                    "column 'origin' does not match the vertex count");
+  CHECK_THROWS_WITH(readBack<Mesh>(stored({normal}, {Column::scalars("area", {1, 2})})),
+                    "column 'area' does not match the face count");
+  CHECK_THROWS_WITH(readBack<Mesh>(stored({Column::typed<std::int32_t>("origin", 1, {7, -1, 9, 10})}, {})),
+                    Catch::StartsWith("stored mesh is invalid: vertex column 'origin' must hold one i32 index >= 0"));
+  CHECK_THROWS_WITH(readBack<Mesh>(stored({Column::scalars("origin", {7, 8, 9, 10})}, {})),
+                    Catch::StartsWith("stored mesh is invalid: vertex column 'origin' must hold"));
+  std::string badType = stored({Column::scalars("quality", {1, 2, 3, 4})}, {});
+  // the type code follows the vertex-column count, the name and the width
+  badType[8 + 4 * sizeof(Vec3) + 8 + 3 * sizeof(Index) + 8 + 8 + 7 + 4] = 9;
+  CHECK_THROWS_WITH(readBack<Mesh>(badType), "unknown column type code 9");
 }
 
-TEST_CASE("Mesh compare: counts first, then the vertices' Hausdorff distance", "[graph]") {
+TEST_CASE("Mesh compare: counts first, then the paired vertices' distances", "[graph]") {
   const Mesh expected = squareWithHole();  // bounding-box diagonal: sqrt(4^2 + 4^2) = 5.657
   CHECK(compareValues(expected, squareWithHole(), {}).equal);
 
-  // one inner vertex moved by 0.01: Hausdorff distance 0.01 / 5.657 = 1.77e-3 diagonals
+  // one inner vertex moved by 0.01: 0.01 / 5.657 = 1.77e-3 diagonals
   std::vector<Vec3> vertices = expected.vertices();
   vertices[5] += Vec3(0, 0, 0.01);
   const Mesh moved = Mesh::fromArrays(vertices, expected.triangles());
   const CompareReport strict = compareValues(expected, moved, {});
   REQUIRE(strict.differences.size() == 1);
-  CHECK(strict.differences[0] == "mesh vertices: Hausdorff distance 0.00176777 x diagonal exceeds 1e-09");
+  CHECK(strict.differences[0] == "positions: 1 of 8 differ by more than 1e-09 x diagonal; worst: #5 (0.00176777 x diagonal)");
   CompareTolerance loose;
   loose.position = 2e-3;
   CHECK(compareValues(expected, moved, loose).equal);
   loose.position = 1.5e-3;
   CHECK_FALSE(compareValues(expected, moved, loose).equal);
 
-  // vertex order does not matter to Hausdorff: a renumbered mesh is equal
+  // vertices are paired by position: a renumbered mesh is equal
   std::vector<Vec3> reversed(vertices.rbegin(), vertices.rend());
   std::vector<std::array<Index, 3>> renumbered;
   for (auto triangle : squareWithHole().triangles()) {
@@ -381,4 +430,167 @@ TEST_CASE("Mesh compare: counts first, then the vertices' Hausdorff distance", "
   REQUIRE(counts.differences.size() == 1);
   CHECK_THAT(counts.differences[0], Catch::StartsWith("mesh counts: expected {") &&
                                         Catch::Contains("\"boundary_loops\":2") && Catch::Contains("\"faces\":4"));
+}
+
+TEST_CASE("Mesh: vertex and face columns are shared, sorted and checked", "[graph]") {
+  const Mesh plain = singleTriangle();
+  const Mesh mesh = withColumns(plain);
+  CHECK(&mesh.triMesh() == &plain.triMesh());  // the connectivity is shared, not copied
+  CHECK(columnNames(mesh.vertexColumns()) == std::vector<std::string>{"color", "normal", "origin", "quality"});
+  CHECK(columnNames(mesh.faceColumns()) == std::vector<std::string>{"labels"});
+  CHECK(plain.vertexColumns().size() == 1);  // the original keeps its own columns
+  CHECK(mesh.findVertexColumn("color")->type() == ColumnType::u8);
+  CHECK(mesh.findFaceColumn("labels")->as<std::int32_t>()[0] == -1);
+  CHECK_THROWS_WITH(plain.withVertexColumn(Column::scalars("quality", {1})),
+                    "vertex column 'quality' has 1 rows; the mesh has 4 vertices");
+  CHECK_THROWS_WITH(plain.withFaceColumn(Column::scalars("area", {1, 2})),
+                    "face column 'area' has 2 rows; the mesh has 1 faces");
+  CHECK_THROWS_WITH(plain.withVertexColumn(Column::typed<std::int32_t>("origin", 1, {0, 1, -2, 3})),
+                    Catch::StartsWith("vertex column 'origin' must hold one i32 index >= 0 a vertex"));
+  CHECK_THROWS_WITH(plain.withVertexColumn(Column::scalars("origin", {0, 1, 2, 3})),
+                    "vertex column 'origin' must hold one i32 index >= 0 a vertex, not 1 f64 values");
+  CHECK_THROWS_WITH(Mesh::fromArrays(kTetrahedron, {}, {.origin = {0, 1, 2, 3},
+                                                        .vertexColumns = {Mesh::originColumn(std::vector<Index>{0, 1, 2, 3})}}),
+                    "mesh origin given both as indices and as a vertex column");
+  CHECK_THROWS_WITH(Mesh::originColumn(std::vector<Index>{Index{1} << 31}), Catch::Contains("past the i32 range"));
+
+  const nlohmann::json summary = summarizeValue(mesh);
+  CHECK(summary["vertex_columns"]["color"]["type"] == "u8");
+  CHECK(summary["vertex_columns"]["quality"]["max"] == nlohmann::json::array({0.75}));
+  CHECK(summary["face_columns"]["labels"]["min"] == nlohmann::json::array({-1.0}));
+  CHECK(byteSizeOf(mesh) == byteSizeOf(plain) + 4 * (3 * 8 + 3 + 4) + 4);
+}
+
+TEST_CASE("Mesh: copies of non-manifold vertices take the columns of the vertex they copy", "[graph]") {
+  // two triangles sharing edge 1-2 with the same orientation along it
+  const std::vector<Vec3> vertices{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  const Mesh mesh = Mesh::fromArrays(vertices, {{0, 1, 2}, {1, 2, 3}},
+                                     {.vertexColumns = {Column::scalars("quality", {10, 11, 12, 13})},
+                                      .faceColumns = {Column::typed<std::uint8_t>("part", 1, {4, 5})},
+                                      .nonManifold = Mesh::NonManifold::duplicateVertices});
+  REQUIRE(mesh.vertexCount() == 7);
+  CHECK(originOf(mesh) == std::vector<std::int32_t>{0, 1, 2, 3, 1, 2, 3});
+  const auto quality = mesh.findVertexColumn("quality")->values();
+  CHECK(std::vector<double>(quality.begin(), quality.end()) == std::vector<double>{10, 11, 12, 13, 11, 12, 13});
+  const auto part = mesh.findFaceColumn("part")->as<std::uint8_t>();
+  CHECK(std::vector<std::uint8_t>(part.begin(), part.end()) == std::vector<std::uint8_t>{4, 5});
+}
+
+TEST_CASE("Mesh: the digest and the bytes keep vertex and face columns with their types", "[graph]") {
+  const Mesh up = singleTriangle().withVertexColumn(Column::vectors("normal", std::vector<Vec3>(4, Vec3(0, 0, 1))));
+  const Mesh down = singleTriangle().withVertexColumn(Column::vectors("normal", std::vector<Vec3>(4, Vec3(0, 0, -1))));
+  CHECK(digestValue(up) != digestValue(down));
+  CHECK(digestValue(up) != digestValue(singleTriangle()));
+  // the same values as f32: another column
+  const Mesh upF32 = singleTriangle().withVertexColumn(Column::typed<float>("normal", 3, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}));
+  CHECK(digestValue(up) != digestValue(upF32));
+  // a column of the same name and values on the faces is not a vertex column
+  const Mesh labelled = singleTriangle().withFaceColumn(Column::typed<std::int32_t>("labels", 1, {3}));
+  CHECK(digestValue(labelled) != digestValue(singleTriangle().withFaceColumn(Column::typed<std::int32_t>("labels", 1, {4}))));
+
+  for (const Mesh& mesh : {withColumns(singleTriangle()), withColumns(closedTetrahedron()), withColumns(squareWithHole())}) {
+    const Mesh back = readBack<Mesh>(bytesOf(mesh));
+    CHECK(back.triangles() == mesh.triangles());
+    CHECK(digestValue(back) == digestValue(mesh));
+    REQUIRE(columnNames(back.vertexColumns()) == columnNames(mesh.vertexColumns()));
+    REQUIRE(columnNames(back.faceColumns()) == columnNames(mesh.faceColumns()));
+    for (const auto& column : mesh.vertexColumns()) {
+      const Column& read = *back.findVertexColumn(column.name());
+      CHECK(read.type() == column.type());
+      CHECK(read.width() == column.width());
+      CHECK(std::memcmp(read.data(), column.data(), column.byteSize()) == 0);
+    }
+    const Column& labels = *back.findFaceColumn("labels");
+    CHECK(labels.type() == ColumnType::i32);
+    CHECK(std::equal(labels.as<std::int32_t>().begin(), labels.as<std::int32_t>().end(),
+                     mesh.findFaceColumn("labels")->as<std::int32_t>().begin()));
+    CHECK(compareValues(mesh, back, {}).equal);
+  }
+  const Mesh normalsBack = readBack<Mesh>(bytesOf(down));
+  CHECK(normalsBack.findVertexColumn("normal")->vec3()[0] == Vec3(0, 0, -1));
+}
+
+namespace {
+// The unit square 0-1-2-3 (counter-clockwise), cut along one diagonal or the other.
+const std::vector<Vec3> kQuad = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+Mesh quadCut(bool alongZeroTwo) {
+  return alongZeroTwo ? Mesh::fromArrays(kQuad, {{0, 1, 2}, {0, 2, 3}}) : Mesh::fromArrays(kQuad, {{0, 1, 3}, {1, 2, 3}});
+}
+}  // namespace
+
+TEST_CASE("Mesh compare: faces are compared as sets of oriented triangles", "[graph]") {
+  CHECK(compareValues(quadCut(true), quadCut(true), {}).equal);
+  // OpenMesh may start a face at any corner: a rotated triangle is the same face
+  CHECK(compareValues(quadCut(true), Mesh::fromArrays(kQuad, {{2, 0, 1}, {3, 0, 2}}), {}).equal);
+  // faces listed in another order are the same set
+  CHECK(compareValues(quadCut(true), Mesh::fromArrays(kQuad, {{0, 2, 3}, {0, 1, 2}}), {}).equal);
+
+  const CompareReport otherCut = compareValues(quadCut(true), quadCut(false), {});
+  REQUIRE(otherCut.differences.size() == 1);
+  CHECK_THAT(otherCut.differences[0], Catch::StartsWith("faces: 2 of 2 expected triangles are missing, first (0, 1, 2); "
+                                                        "2 others found, first (0, 1, 3)"));
+
+  // the same triangles, every one turned the other way round
+  const CompareReport flipped = compareValues(quadCut(true), Mesh::fromArrays(kQuad, {{0, 2, 1}, {0, 3, 2}}), {});
+  REQUIRE(flipped.differences.size() == 1);
+  CHECK_THAT(flipped.differences[0], Catch::StartsWith("faces: 2 of 2 expected triangles are missing"));
+}
+
+TEST_CASE("Mesh compare: vertices relabelled with their origin compare equal, columns and all", "[graph]") {
+  // squareWithHole with its vertices in another order: vertex v of the
+  // original is vertex (v * 3) % 8 of the relabelled mesh, which carries the
+  // same origin, normals and face labels
+  const Mesh original = withColumns(squareWithHole()).withVertexColumn(
+      Mesh::originColumn(std::vector<Index>{20, 21, 22, 23, 24, 25, 26, 27}));
+  std::vector<Index> relabel(8);
+  for (Index v = 0; v < 8; ++v) relabel[v] = (v * 3) % 8;
+  auto permuted = [&](const Mesh& from, bool moveColumns) {
+    std::vector<Vec3> vertices(8);
+    for (Index v = 0; v < 8; ++v) vertices[relabel[v]] = from.vertices()[v];
+    std::vector<std::array<Index, 3>> triangles = from.triangles();
+    for (auto& triangle : triangles)
+      for (Index& corner : triangle) corner = relabel[corner];
+    MeshBuildOptions options;
+    for (const auto& column : from.vertexColumns()) {
+      ColumnValues values(column.type(), 8 * static_cast<std::size_t>(column.width()));
+      for (Index v = 0; v < 8; ++v)
+        for (int c = 0; c < column.width(); ++c)
+          values.set((moveColumns || column.name() == "origin" ? relabel[v] : v) * column.width() + c, column.at(v, c));
+      options.vertexColumns.push_back(Column::fromValues(column.name(), column.width(), std::move(values)));
+    }
+    options.faceColumns = from.faceColumns();
+    return Mesh::fromArrays(vertices, triangles, std::move(options));
+  };
+  const Mesh relabelled = permuted(original, true);
+  CHECK(relabelled.vertices() != original.vertices());
+  CHECK(compareValues(original, relabelled, {}).differences == std::vector<std::string>{});
+
+  // the normals left where they were: now on other vertices
+  const CompareReport moved = compareValues(original, permuted(original, false), {});
+  CHECK_FALSE(moved.equal);
+  REQUIRE_FALSE(moved.differences.empty());
+  CHECK_THAT(moved.differences[0], Catch::StartsWith("column 'color'"));
+
+  // one face label changed
+  std::vector<std::int32_t> labels(8, 0);
+  labels[3] = 1;
+  const CompareReport relabelledFace = compareValues(
+      original.withFaceColumn(Column::typed("labels", 1, std::vector<std::int32_t>(8, 0))),
+      relabelled.withFaceColumn(Column::typed("labels", 1, labels)), {});
+  REQUIRE(relabelledFace.differences.size() == 1);
+  CHECK_THAT(relabelledFace.differences[0], Catch::StartsWith("column 'labels': 1 of 8 differ"));
+}
+
+TEST_CASE("Mesh compare: opposite vertex normals and missing columns differ", "[graph]") {
+  const Mesh up = quadCut(true).withVertexColumn(Column::vectors("normal", std::vector<Vec3>(4, Vec3(0, 0, 1))));
+  const Mesh down = quadCut(true).withVertexColumn(Column::vectors("normal", std::vector<Vec3>(4, Vec3(0, 0, -1))));
+  const CompareReport opposite = compareValues(up, down, {});
+  REQUIRE(opposite.differences.size() == 1);
+  CHECK_THAT(opposite.differences[0], Catch::StartsWith("column 'normal': 4 of 4 differ"));
+  CompareTolerance signFree;
+  signFree.signFreeVectors = true;
+  CHECK(compareValues(up, down, signFree).equal);
+  const CompareReport missing = compareValues(up, quadCut(true), {});
+  REQUIRE(missing.differences.size() == 1);
+  CHECK(missing.differences[0] == "vertex columns: expected [normal], got []");
 }

@@ -154,3 +154,31 @@ TEST_CASE("Render reports a missing input, an unknown column and a bad view", "[
   CHECK_THAT(test::runError(spherePipeline(work / "c.png", ", color: \"normal[3]\"")), Catch::Contains("3 components"));
   CHECK(work.entries().empty());  // nothing half-written
 }
+
+TEST_CASE("Render shades a mesh smooth by its vertex normals when it carries them", "[nodes][render]") {
+  test::TempDir work;
+  // the unit square seen from the top; the file's normals lean 60 degrees
+  // away from the view, so the headlight lights it at cos 60 = 0.5
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                             "property float z\n";
+  const std::string normals = "property float nx\nproperty float ny\nproperty float nz\n";
+  const std::string faces = "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string lean = " 0.8660254 0 0.5\n";
+  test::writeFile(work / "plain.ply", header + faces + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+  test::writeFile(work / "leaning.ply", header + normals + faces + "0 0 0" + lean + "1 0 0" + lean + "1 1 0" + lean +
+                                            "0 1 0" + lean + "3 0 1 2\n3 0 2 3\n");
+  auto centre = [&](const char* file, const char* shading) {
+    test::runPipeline("pcflow: 1\nnodes:\n  m: { type: ReadMesh, params: { path: \"" + (work / file).string() +
+                      "\" } }\n  picture: { type: Render, in: { mesh: m }, params: { path: \"" +
+                      (work / "m.png").string() + "\", size: [64, 64], view: top, boundary: false, shading: " +
+                      shading + " } }\n");
+    const RgbImage image = readPng(work / "m.png");
+    return static_cast<int>(image.pixels[3 * (32 * static_cast<std::size_t>(image.width) + 32)]);
+  };
+  const int facing = centre("plain.ply", "smooth");
+  const int leaning = centre("leaning.ply", "smooth");
+  CHECK(leaning < facing);
+  // ambient 0.25: 0.25 + 0.75 * 0.5 = 0.625 of the full shade
+  CHECK(std::abs(leaning - facing * 0.625) <= 2);
+  CHECK(centre("leaning.ply", "flat") == facing);  // flat shading uses the faces' own normals
+}
