@@ -300,16 +300,6 @@ std::vector<std::size_t> matchByPosition(const std::vector<Vec3>& expected, cons
   return match;
 }
 
-double diagonalOf(const std::vector<Vec3>& vertices) {
-  if (vertices.empty()) return 0;
-  Vec3 low = vertices[0], high = vertices[0];
-  for (const Vec3& v : vertices) {
-    low = low.cwiseMin(v);
-    high = high.cwiseMax(v);
-  }
-  return (high - low).norm();
-}
-
 // Rotated to start at its smallest corner: the same triangle with the same
 // orientation has one form.
 Triangle canonical(Triangle triangle) {
