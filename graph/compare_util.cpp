@@ -1,5 +1,7 @@
 #include "pcflow/graph/compare_util.hpp"
 
+#include "pcflow/geometry/bounding_box.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -94,19 +96,9 @@ static std::string toText(double value) {
   return text.str();
 }
 
-double diagonalOf(Positions positions) {
-  if (positions.empty()) return 0;
-  Vec3 low = positions[0], high = positions[0];
-  for (const Vec3& p : positions) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  return (high - low).norm();
-}
-
 void comparePositions(Positions expected, Positions actual, const std::vector<std::size_t>& match,
                       const CompareTolerance& tolerance, CompareReport& report) {
-  const double scale = std::max(diagonalOf(expected), std::numeric_limits<double>::min());
+  const double scale = std::max(boundingBoxDiagonal(expected), std::numeric_limits<double>::min());
   WorstOffenders offenders("positions", " x diagonal", toText(tolerance.position) + " x diagonal");
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const double error = (expected[i] - actual[match[i]]).norm() / scale;

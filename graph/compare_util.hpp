@@ -20,8 +20,6 @@ nlohmann::json summarizeColumn(const Column& column);
 std::vector<std::size_t> matchPoints(const PointCloud& expected, const PointCloud& actual,
                                      const CompareTolerance& tolerance);
 
-// The bounding-box diagonal comparePositions scales its tolerance by.
-double diagonalOf(Positions positions);
 
 void comparePositions(Positions expected, Positions actual, const std::vector<std::size_t>& match,
                       const CompareTolerance& tolerance, CompareReport& report);

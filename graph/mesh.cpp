@@ -9,6 +9,7 @@
 
 #include "pcflow/geometry/kd_tree.hpp"
 #include "pcflow/graph/column_list.hpp"
+#include "pcflow/geometry/bounding_box.hpp"
 #include "pcflow/graph/compare_util.hpp"
 
 namespace pcflow {
@@ -391,7 +392,7 @@ CompareReport compareValues(const Mesh& expected, const Mesh& actual, const Comp
   if (!sameVertexColumns || !sameFaceColumns) return report;
 
   const auto want = expected.vertices(), got = actual.vertices();
-  const double reach = tolerance.position * diagonalOf(want);
+  const double reach = tolerance.position * boundingBoxDiagonal(want);
   std::optional<std::vector<std::size_t>> byOrigin = matchByOrigin(expected, actual);
   const std::vector<std::size_t> match = byOrigin ? std::move(*byOrigin) : matchByPosition(want, got, reach);
   comparePositions(want, got, match, tolerance, report);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "pcflow/geometry/bounding_box.hpp"
 #include "pcflow/graph/compare_util.hpp"
 #include "pcflow/graph/frames.hpp"
 #include "pcflow/graph/neighbors.hpp"
@@ -110,7 +111,7 @@ void classifyVectors(Channel& channel) {
 Channel vectorChannel(std::string name, Kind kind, const std::vector<Vec3>& field) {
   return makeChannel(std::move(name), kind, 3, field.size(), false,
                      [&field](std::size_t row, int c) { return field[row][c]; },
-                     kind == Kind::positions ? diagonalOf(field) : 0);
+                     kind == Kind::positions ? boundingBoxDiagonal(field) : 0);
 }
 
 // The cloud's positions and columns; keyed by origin when matchPoints would
@@ -129,7 +130,7 @@ Channels channelsOf(const PointCloud& cloud) {
   const Positions positions = cloud.positions();
   channels.list.push_back(makeChannel("positions", Kind::positions, 3, cloud.size(), byOrigin,
                            [positions](std::size_t row, int c) { return positions[row][c]; },
-                           diagonalOf(positions)));
+                           boundingBoxDiagonal(positions)));
   for (const Column& column : cloud.columns())
     channels.list.push_back(makeChannel("column '" + column.name() + "'", column.integer() ? Kind::integers : Kind::numbers,
                              column.width(), column.rows(), byOrigin,
