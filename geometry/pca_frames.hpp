@@ -24,7 +24,7 @@ struct PcaFrameOptions {
   // weight 0. Must be >= 0 and finite.
   double radius = 0;
   // Fill centroid, tangent, bitangent and eigenvalues too. false: normal,
-  // surface variation and status only, 33 bytes a point instead of 129 (what
+  // surface variation and status only, 36 bytes a point instead of 132 (what
   // PCAFrame computes when nothing reads its `frames` output).
   bool tangentFrames = true;
 };
