@@ -29,7 +29,7 @@ Command addCacheCommand(CLI::App& app) {
   command->require_subcommand(1);
   command->add_option("--cache-dir", args->cacheDir, "cache folder (default: $XDG_CACHE_HOME/pcflow)");
   CLI::App* ls = command->add_subcommand("ls", "List the entries, most recently used first");
-  CLI::App* stats = command->add_subcommand("stats", "Entry count and size");
+  CLI::App* stats = command->add_subcommand("stats", "Entry and blob counts and sizes");
   CLI::App* gc = command->add_subcommand("gc", "Remove stale, old or least recently used entries and run records");
   gc->add_option("--max-size", args->maxSize, "keep at most this much, e.g. 5G");
   gc->add_option("--max-age", args->maxAge, "remove entries unused for longer, e.g. 30d");
@@ -40,14 +40,20 @@ Command addCacheCommand(CLI::App& app) {
     const std::filesystem::path root = args->cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(args->cacheDir);
     const DiskCache cache(root);
     if (ls->parsed()) {
+      // an entry's bytes count the blobs it refers to, shared or not
       Table table({"key", "node", "type", "bytes", "last used"});
-      for (const auto& entry : cache.entries())
-        table.addRow({entry.key.substr(0, 12), entry.nodeId, entry.nodeType, formatBytes(entry.bytes), age(entry.lastUsed)});
+      for (const auto& entry : cache.entries()) {
+        std::uintmax_t bytes = entry.bytes;
+        for (const BlobRef& ref : entry.blobs) bytes += ref.size;
+        table.addRow({entry.key.substr(0, 12), entry.nodeId, entry.nodeType, formatBytes(bytes), age(entry.lastUsed)});
+      }
       std::cout << cache.namespaceDir().string() << ":\n\n" << formatTable(table, TableFormat::markdown);
     } else if (stats->parsed()) {
       const auto s = cache.stats();
-      std::cout << "cache: " << cache.namespaceDir().string() << "\nentries: " << s.entries << "\nsize: " << formatBytes(s.bytes)
-                << "\nstale builds: " << s.staleNamespaces << " (" << formatBytes(s.staleBytes) << ", removed by `pcflow cache gc`)\n";
+      std::cout << "cache: " << cache.namespaceDir().string() << "\nentries: " << s.entries << "\nblobs: " << s.blobs
+                << "\nsize: " << formatBytes(s.entryBytes + s.blobBytes) << " (entries " << formatBytes(s.entryBytes)
+                << ", blobs " << formatBytes(s.blobBytes) << ")\nthe entries refer to: " << formatBytes(s.referencedBlobBytes)
+                << " of blobs (a shared blob counted each time)""\nstale builds: " << s.staleNamespaces << " (" << formatBytes(s.staleBytes) << ", removed by `pcflow cache gc`)\n";
     } else if (gc->parsed()) {
       std::optional<std::uintmax_t> maxBytes;
       std::optional<std::chrono::seconds> maxAge;
@@ -60,13 +66,13 @@ Command addCacheCommand(CLI::App& app) {
       }
       const auto result = cache.gc(maxBytes, maxAge);
       const std::size_t runs = pruneRunHistory(root, maxAge);
-      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << "; "
-                << runs << " run records\n";
+      std::cout << "removed " << result.removedEntries << " entries and " << result.removedBlobs << " blobs, freed "
+                << formatBytes(result.freedBytes) << "; " << runs << " run records\n";
     } else if (clear->parsed()) {
       const auto result = cache.clear();
       const std::size_t runs = clearRunHistory(root);
-      std::cout << "removed " << result.removedEntries << " entries, freed " << formatBytes(result.freedBytes) << "; "
-                << runs << " run records\n";
+      std::cout << "removed " << result.removedEntries << " entries and " << result.removedBlobs << " blobs, freed "
+                << formatBytes(result.freedBytes) << "; " << runs << " run records\n";
     }
     return int(kOk);
   };

@@ -44,8 +44,8 @@ void writeColumns(const std::vector<Column>& columns, ByteWriter& out) {
     out.text(column.name());
     out.put<std::int32_t>(column.width());
     out.put<std::uint8_t>(static_cast<std::uint8_t>(column.type()));
-    out.put<std::uint64_t>(column.byteSize() / columnTypeSize(column.type()));
-    out.append(column.data(), column.byteSize());
+    const std::size_t valueSize = columnTypeSize(column.type());
+    out.elements(column.data(), column.byteSize() / valueSize, valueSize);
   }
 }
 

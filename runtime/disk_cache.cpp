@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <regex>
 
 #include "pcflow/geometry/io/atomic_file.hpp"
@@ -19,8 +20,60 @@ namespace {
 constexpr char kMagic[8] = {'P', 'C', 'F', 'L', 'O', 'W', 'C', '1'};
 // The entry format's version: v2 added the node's warnings to the header,
 // and the stat cache's lines their ctime and hash time; v3 each output's
-// in-memory size, so a hit is known without reading its payloads.
-constexpr const char* kNamespacePrefix = "v3-";
+// in-memory size, so a hit is known without reading its payloads; v4 keeps
+// large arrays in content-addressed blobs that entries refer to.
+constexpr const char* kNamespacePrefix = "v4-";
+// An unreferenced blob younger than this may belong to an entry another
+// process is about to store (it writes its blobs first), so gc leaves it.
+constexpr auto kOrphanGrace = std::chrono::minutes(10);
+
+fs::path blobFile(const fs::path& namespaceDir, const Digest& digest) {
+  const std::string hex = digest.hex();
+  return namespaceDir / "blobs" / hex.substr(0, 2) / hex;
+}
+
+// The store's blobs: namespace/blobs/ab/<32 hex digits>, each written
+// atomically, once, and checked against its name whenever it is read.
+class DiskBlobs final : public BlobStore {
+ public:
+  explicit DiskBlobs(fs::path namespaceDir) : namespace_(std::move(namespaceDir)) {}
+
+  void put(const Digest& digest, const void* data, std::size_t size) const override {
+    const fs::path path = blobFile(namespace_, digest);
+    std::error_code error;
+    if (fs::file_size(path, error) == size && !error) {
+      // a blob just referred to again is no orphan for a concurrent gc
+      fs::last_write_time(path, fs::file_time_type::clock::now(), error);
+      return;
+    }
+    fs::create_directories(path.parent_path());
+    AtomicFile file(path);
+    file.stream().write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+    file.commit();
+  }
+  void expect(const Digest& digest, std::size_t size) const override {
+    std::error_code error;
+    const auto found = fs::file_size(blobFile(namespace_, digest), error);
+    if (error) throw CorruptData("refers to blob " + digest.hex().substr(0, 12) + ", which is gone");
+    if (found != size) throw damaged(digest, "has the wrong size");
+  }
+  void get(const Digest& digest, void* into, std::size_t size) const override {
+    std::ifstream in(blobFile(namespace_, digest), std::ios::binary);
+    in.read(static_cast<char*>(into), static_cast<std::streamsize>(size));
+    if (!in || in.gcount() != static_cast<std::streamsize>(size))
+      throw CorruptData("refers to blob " + digest.hex().substr(0, 12) + ", which is unreadable");
+    if (digestOf(into, size) != digest) throw damaged(digest, "fails its digest");
+  }
+
+ private:
+  // A damaged blob is removed, so that the producer's next store writes it again.
+  CorruptData damaged(const Digest& digest, const std::string& why) const {
+    std::error_code ignored;
+    fs::remove(blobFile(namespace_, digest), ignored);
+    return CorruptData("refers to blob " + digest.hex().substr(0, 12) + ", which " + why);
+  }
+  fs::path namespace_;
+};
 
 // The header of the entry at `path`, checked; nullopt when damaged.
 // `payloadStart` is where the payloads begin, `fileSize` the file's size.
@@ -59,14 +112,14 @@ struct PayloadPlace {
 };
 
 // Reads one payload back and deserialises it; CorruptData when it cannot.
-Value readPayload(const fs::path& path, const PayloadPlace& place, const TypeInfo& type) {
+Value readPayload(const fs::path& path, const PayloadPlace& place, const TypeInfo& type, const BlobStore& blobs) {
   std::ifstream in(path, std::ios::binary);
   std::string bytes(static_cast<std::size_t>(place.size), '\0');
   in.seekg(static_cast<std::streamoff>(place.offset));
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (!in) throw CorruptData("is unreadable or truncated");
   if (checksum64(bytes.data(), bytes.size()) != place.checksum) throw CorruptData("has a payload that fails its checksum");
-  ByteReader reader(bytes);
+  ByteReader reader(bytes, &blobs);
   auto data = type.deserialize(reader);
   reader.expectEnd();
   return Value(type, std::move(data));
@@ -130,9 +183,10 @@ std::shared_ptr<const CachedOutputs> DiskCache::load(const Digest& key, const Re
     // A payload found damaged when it is needed removes the entry, so the
     // node that recomputes it stores a good one.
     const std::string name = "cache entry " + key.hex().substr(0, 12);
-    outputs->setLoader([path, name, places = std::move(places)](const std::string& port, const OutputInfo& info) {
+    outputs->setLoader([path, name, places = std::move(places), blobs = DiskBlobs(namespace_)](
+                           const std::string& port, const OutputInfo& info) {
       try {
-        return readPayload(path, places.at(port), *info.type);
+        return readPayload(path, places.at(port), *info.type, blobs);
       } catch (const CorruptData& e) {
         std::error_code ignored;
         fs::remove(path, ignored);
@@ -152,19 +206,25 @@ void DiskCache::store(const Digest& key, const CachedOutputs& outputs) const {
   header["node_type"] = outputs.nodeType;
   header["node_id"] = outputs.nodeId;
   header["outputs"] = nlohmann::json::array();
+  // The payloads are small skeletons: their large arrays go straight from
+  // the values' memory into blobs.
+  const DiskBlobs blobs(namespace_);
   std::string payloads;
   for (const auto& [port, info] : outputs.ports()) {
-    ByteWriter writer;
+    ByteWriter writer(&blobs);
     const Value value = outputs.value(port);
     value.type().serialize(value.raw(), writer);
     const std::string& bytes = writer.bytes();
+    nlohmann::json refs = nlohmann::json::array();
+    for (const BlobRef& ref : writer.blobRefs()) refs.push_back({ref.digest.hex(), ref.size});
     header["outputs"].push_back({{"port", port},
                                  {"type", std::string(value.typeName())},
                                  {"digest", info.digest.hex()},
                                  {"bytes", info.bytes},
                                  {"offset", payloads.size()},
                                  {"size", bytes.size()},
-                                 {"checksum", checksum64(bytes.data(), bytes.size())}});
+                                 {"checksum", checksum64(bytes.data(), bytes.size())},
+                                 {"blobs", std::move(refs)}});
     payloads += bytes;
   }
   header["notes"] = outputs.notes;
@@ -188,9 +248,7 @@ void DiskCache::store(const Digest& key, const CachedOutputs& outputs) const {
   file.commit();
 }
 
-std::vector<DiskCache::Entry> DiskCache::entries() const { return list(true); }
-
-std::vector<DiskCache::Entry> DiskCache::list(bool named) const {
+std::vector<DiskCache::Entry> DiskCache::entries() const {
   std::vector<Entry> result;
   std::error_code error;
   const fs::path objects = namespace_ / "objects";
@@ -202,24 +260,17 @@ std::vector<DiskCache::Entry> DiskCache::list(bool named) const {
     entry.key = item.path().stem().string();
     entry.bytes = item.file_size(error);
     entry.lastUsed = item.last_write_time(error);
-    if (!named) {
-      result.push_back(std::move(entry));
-      continue;
-    }
-    // the header alone is enough to name the node
-    std::ifstream in(item.path(), std::ios::binary);
-    std::string head(4096, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
-    if (head.size() > sizeof kMagic + 8) {
-      std::uint64_t headerSize;
-      std::memcpy(&headerSize, head.data() + sizeof kMagic, sizeof headerSize);
-      if (headerSize + sizeof kMagic + 8 <= head.size()) {
-        auto parsed = nlohmann::json::parse(head.substr(sizeof kMagic + 8, headerSize), nullptr, false);
-        if (parsed.is_object()) {
-          entry.nodeType = parsed.value("node_type", "");
-          entry.nodeId = parsed.value("node_id", "");
-        }
+    // the header names the node and the blobs; a damaged one names nothing
+    std::uint64_t payloadStart = 0, fileSize = 0;
+    if (const auto header = readHeader(item.path(), payloadStart, fileSize)) {
+      entry.nodeType = header->value("node_type", "");
+      entry.nodeId = header->value("node_id", "");
+      try {
+        for (const auto& output : header->at("outputs"))
+          for (const auto& ref : output.value("blobs", nlohmann::json::array()))
+            entry.blobs.push_back({Digest::fromHex(ref.at(0).get<std::string>()), ref.at(1).get<std::uint64_t>()});
+      } catch (const std::exception&) {
+        entry.blobs.clear();
       }
     }
     result.push_back(std::move(entry));
@@ -229,6 +280,22 @@ std::vector<DiskCache::Entry> DiskCache::list(bool named) const {
   });
   return result;
 }
+
+std::vector<DiskCache::Blob> DiskCache::blobs() const {
+  static const std::regex name("[0-9a-f]{32}");
+  std::vector<Blob> result;
+  std::error_code error;
+  const fs::path folder = namespace_ / "blobs";
+  if (!fs::is_directory(folder, error)) return result;
+  for (const auto& item : fs::recursive_directory_iterator(folder, error)) {
+    const std::string file = item.path().filename().string();
+    if (!item.is_regular_file(error) || !std::regex_match(file, name)) continue;
+    result.push_back({Digest::fromHex(file), item.file_size(error), item.last_write_time(error), item.path()});
+  }
+  return result;
+}
+
+fs::path DiskCache::blobPath(const Digest& digest) const { return blobFile(namespace_, digest); }
 
 static std::uintmax_t folderBytes(const fs::path& folder) {
   std::uintmax_t bytes = 0;
@@ -253,8 +320,13 @@ static std::vector<fs::path> namespaces(const fs::path& root) {
 
 static void removeNamespace(const fs::path& folder, DiskCache::GcResult& result) {
   std::error_code error;
-  for (const auto& item : fs::recursive_directory_iterator(folder, error))
-    if (item.is_regular_file(error) && item.path().extension() == ".entry") ++result.removedEntries;
+  for (const auto& item : fs::recursive_directory_iterator(folder, error)) {
+    if (!item.is_regular_file(error)) continue;
+    if (item.path().extension() == ".entry")
+      ++result.removedEntries;
+    else if (item.path().parent_path().parent_path().filename() == "blobs")
+      ++result.removedBlobs;
+  }
   result.freedBytes += folderBytes(folder);
   fs::remove_all(folder, error);
 }
@@ -263,7 +335,12 @@ DiskCache::Stats DiskCache::stats() const {
   Stats stats;
   for (const auto& entry : entries()) {
     ++stats.entries;
-    stats.bytes += entry.bytes;
+    stats.entryBytes += entry.bytes;
+    for (const BlobRef& ref : entry.blobs) stats.referencedBlobBytes += ref.size;
+  }
+  for (const auto& blob : blobs()) {
+    ++stats.blobs;
+    stats.blobBytes += blob.bytes;
   }
   for (const auto& folder : namespaces(root_)) {
     if (folder == namespace_) continue;
@@ -302,19 +379,42 @@ void DiskCache::removeUnused(std::optional<std::uintmax_t> maxBytes, std::option
                              GcResult& result) const {
   std::error_code error;
   const auto now = fs::file_time_type::clock::now();
-  auto kept = list(false);  // most recent first
+  const auto kept = entries();  // most recent first
+  std::map<Digest, Blob> stored;
+  for (auto& blob : blobs()) stored.emplace(blob.digest, std::move(blob));
+  // how many references each blob has from the entries kept so far
+  std::map<Digest, std::size_t> references;
+  for (const auto& entry : kept)
+    for (const BlobRef& ref : entry.blobs) ++references[ref.digest];
   std::uintmax_t total = 0;
   for (const auto& entry : kept) total += entry.bytes;
+  for (const auto& [digest, blob] : stored)
+    if (references.count(digest)) total += blob.bytes;
+  auto removeBlob = [&](const Blob& blob) {
+    if (fs::remove(blob.path, error)) {
+      ++result.removedBlobs;
+      result.freedBytes += blob.bytes;
+    }
+  };
   for (auto entry = kept.rbegin(); entry != kept.rend(); ++entry) {
     const bool tooOld = maxAge && now - entry->lastUsed > *maxAge;
     const bool overBudget = maxBytes && total > *maxBytes;
     if (!tooOld && !overBudget) continue;
-    if (fs::remove(entry->path, error)) {
-      ++result.removedEntries;
-      result.freedBytes += entry->bytes;
-      total -= entry->bytes;
+    if (!fs::remove(entry->path, error)) continue;
+    ++result.removedEntries;
+    result.freedBytes += entry->bytes;
+    total -= entry->bytes;
+    for (const BlobRef& ref : entry->blobs) {
+      if (--references[ref.digest] != 0) continue;
+      if (const auto blob = stored.find(ref.digest); blob != stored.end()) {
+        total -= blob->second.bytes;
+        removeBlob(blob->second);
+      }
     }
   }
+  // blobs no entry refers to: left by a run that stopped before it stored its entry
+  for (const auto& [digest, blob] : stored)
+    if (!references.count(digest) && now - blob.lastWritten > kOrphanGrace) removeBlob(blob);
 }
 
 DiskCache::GcResult DiskCache::clear() const {

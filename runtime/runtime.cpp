@@ -360,18 +360,19 @@ struct Runtime::Run {
                                record.warnings.end());
     }
     record.outcome = cacheable ? NodeOutcome::computed : NodeOutcome::uncached;
-    if (cacheable) {
-      runtime.memory_.insert(record.key, outputs);
-      if (disk) {
-        try {
-          disk->store(record.key, *outputs);
-          stored = true;
-        } catch (const std::exception& e) {
-          hooks.warn(std::string("could not store the result in the disk cache: ") + e.what());
-        }
-      }
-    }
+    if (cacheable) runtime.memory_.insert(record.key, outputs);
+    // The values are immutable: the consumers start while they are written.
+    if (cacheable && disk) group.run([this, &state, outputs] { store(state, *outputs); });
     finish(state, std::move(outputs), started);
+  }
+
+  void store(State& state, const CachedOutputs& outputs) {
+    try {
+      disk->store(state.record.key, outputs);
+      stored = true;
+    } catch (const std::exception& e) {
+      Hooks(*this, state).warn(std::string("could not store the result in the disk cache: ") + e.what());
+    }
   }
 
   // A hit's warnings, marked: the problem they report is in the cached result.
@@ -454,6 +455,7 @@ RunResult Runtime::run(const Pipeline& pipeline, const RunOptions& options) {
           }
         }
     }
+    run.group.wait();  // the stores of producers computed again just now
   });
   // after the result read its values: an evicted hit would be recomputed
   if (run.disk && run.stored && options_.cacheMaxBytes) {

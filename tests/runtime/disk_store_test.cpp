@@ -6,6 +6,7 @@
 #include <atomic>
 #include <fstream>
 
+#include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/builtin.hpp"
 #include "pcflow/runtime/disk_cache.hpp"
 #include "pcflow/runtime/runtime.hpp"
@@ -193,4 +194,129 @@ TEST_CASE("store: the cap evicts the least recently used entries after a run tha
   Runtime tight(tallyRegistry(), {.cacheDir = cache.path(), .cacheMaxBytes = 1});
   REQUIRE(tight.run(start(3)).record("start").outcome == NodeOutcome::diskHit);
   CHECK(std::filesystem::exists(entries[1]));
+}
+
+// ---- content-addressed blobs ---------------------------------------------------
+
+namespace {
+
+constexpr std::size_t kPoints = 20000;  // 480 kB of positions: a blob
+
+PointCloud gridCloud() {
+  std::vector<Vec3> positions;
+  for (std::size_t i = 0; i < kPoints; ++i)
+    positions.emplace_back(static_cast<double>(i % 200), static_cast<double>(i / 200), 0.0);
+  return PointCloud(std::move(positions));
+}
+
+std::unique_ptr<CachedOutputs> holding(const PointCloud& cloud) {
+  auto outputs = std::make_unique<CachedOutputs>();
+  outputs->set("points", Value::of(cloud), digestValue(cloud));
+  return outputs;
+}
+
+Digest keyOf(int n) { return Hasher().text("test key").u64(static_cast<std::uint64_t>(n)).finish(); }
+
+}  // namespace
+
+TEST_CASE("store: an array shared by two nodes' outputs is stored once", "[runtime][store]") {
+  test::TempDir root;
+  const DiskCache cache(root.path());
+  const PointCloud cloud = gridCloud();
+  const PointCloud withHeight = cloud.with(Column::scalars("height", std::vector<double>(kPoints, 1.5)));
+  cache.store(keyOf(1), *holding(cloud));
+  cache.store(keyOf(2), *holding(withHeight));
+
+  const auto stats = cache.stats();
+  CHECK(stats.entries == 2);
+  CHECK(stats.blobs == 2);  // the positions once, and `height`
+  CHECK(stats.blobBytes == kPoints * (sizeof(Vec3) + sizeof(double)));
+  CHECK(stats.referencedBlobBytes == kPoints * (2 * sizeof(Vec3) + sizeof(double)));
+  CHECK(stats.entryBytes < 4096);  // the entries are skeletons
+  CHECK(std::filesystem::exists(cache.blobPath(digestOf(cloud.positions().data(), kPoints * sizeof(Vec3)))));
+
+  const auto loaded = cache.load(keyOf(2), tallyRegistry());
+  REQUIRE(loaded);
+  CHECK(loaded->value("points").digest() == digestValue(withHeight));
+}
+
+TEST_CASE("store: a damaged or missing blob is a miss that the producer recomputes", "[runtime][store]") {
+  test::TempDir cache;
+  auto pipeline = [](int k) {
+    return loadPipelineText("pcflow: 1\nnodes:\n"
+                            "  sample: { type: Sample, params: { n: 20000 } }\n"
+                            "  knn: { type: KNN, in: { points: sample }, params: { k: " + std::to_string(k) + " } }\n",
+                            tallyRegistry());
+  };
+  Digest positions;
+  {
+    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
+    const RunResult first = runtime.run(pipeline(8));
+    REQUIRE(first.ok());
+    const auto& cloud = first.output("sample").as<PointCloud>();
+    positions = digestOf(cloud.positions().data(), cloud.size() * sizeof(Vec3));
+  }
+  const auto blob = DiskCache(cache.path()).blobPath(positions);
+  REQUIRE(std::filesystem::exists(blob));
+  const std::string good = test::readFile(blob);
+  for (const std::string how : {"flipped", "missing"}) {
+    INFO(how);
+    if (how == "flipped") {
+      std::string bad = good;
+      bad[bad.size() / 2] ^= 0x01;
+      test::writeFile(blob, bad);
+    } else {
+      std::filesystem::remove(blob);
+    }
+    // knn changes, so it runs and reads sample's stored cloud
+    Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
+    const RunResult result = fresh.run(pipeline(how == "flipped" ? 6 : 7));
+    REQUIRE(result.ok());
+    CHECK(result.record("sample").outcome == NodeOutcome::computed);
+    REQUIRE(result.record("sample").warnings.size() == 1);
+    CHECK_THAT(result.record("sample").warnings[0],
+               Catch::Contains(how == "flipped" ? "fails its digest" : "which is gone"));
+    // the recomputed sample stored its blob again, whole
+    CHECK(test::readFile(blob) == good);
+    Runtime again(tallyRegistry(), {.cacheDir = cache.path()});
+    CHECK(again.run(pipeline(5)).record("sample").outcome == NodeOutcome::diskHit);
+  }
+}
+
+TEST_CASE("store: a blob goes with the last entry that refers to it, and orphans are swept", "[runtime][store]") {
+  test::TempDir root;
+  const DiskCache cache(root.path());
+  const PointCloud cloud = gridCloud();
+  const PointCloud withHeight = cloud.with(Column::scalars("height", std::vector<double>(kPoints, 1.5)));
+  cache.store(keyOf(1), *holding(withHeight));
+  cache.store(keyOf(2), *holding(cloud));
+  const auto now = std::filesystem::file_time_type::clock::now();
+  std::filesystem::last_write_time(cache.entryPath(keyOf(1)), now - std::chrono::hours(2));
+
+  // over a cap that fits one entry and its blob: the older entry goes, and
+  // `height` with it; the positions stay, entry 2 refers to them
+  const auto cloudBytes = kPoints * sizeof(Vec3) + std::filesystem::file_size(cache.entryPath(keyOf(2)));
+  const auto evicted = cache.evict(cloudBytes);
+  CHECK(evicted.removedEntries == 1);
+  CHECK(evicted.removedBlobs == 1);
+  CHECK(cache.stats().blobs == 1);
+  REQUIRE(cache.load(keyOf(2), tallyRegistry()));
+  CHECK(cache.load(keyOf(2), tallyRegistry())->value("points").digest() == digestValue(cloud));
+
+  // a blob no entry refers to (a run stopped before storing its entry) is
+  // left while it is young, then swept
+  const Digest stray = digestOf("stray", 5);
+  std::filesystem::create_directories(cache.blobPath(stray).parent_path());
+  test::writeFile(cache.blobPath(stray), "stray");
+  CHECK(cache.gc(std::nullopt, std::nullopt).removedBlobs == 0);
+  std::filesystem::last_write_time(cache.blobPath(stray), now - std::chrono::hours(1));
+  const auto swept = cache.gc(std::nullopt, std::nullopt);
+  CHECK(swept.removedBlobs == 1);
+  CHECK_FALSE(std::filesystem::exists(cache.blobPath(stray)));
+  CHECK(cache.stats().blobs == 1);
+
+  const auto emptied = cache.gc(0, std::nullopt);
+  CHECK(emptied.removedEntries == 1);
+  CHECK(emptied.removedBlobs == 1);
+  CHECK(cache.stats().blobBytes == 0);
 }

@@ -115,7 +115,7 @@ TEST_CASE("key: a written file enters by its absolute, normal path", "[runtime][
 
 TEST_CASE("key: the disk store is namespaced by the build fingerprint", "[runtime][key]") {
   test::TempDir root;
-  CHECK(DiskCache(root.path()).namespaceDir() == root.path() / ("v3-" + buildFingerprint()));
+  CHECK(DiskCache(root.path()).namespaceDir() == root.path() / ("v4-" + buildFingerprint()));
 
   const BuildInfo info{"0.1.0", "g++ 12", "x86_64", "Release"};
   const std::string library = "0123456789abcdef";
