@@ -8,8 +8,11 @@
 #   3. PCA normals (KNN -> PCAFrame, the `normals` operation of
 #      bench/neighborhoods) at 1M points, pcflow's harness and PCL's, and
 #      pcflow's at 10^7: peak RSS and time.
+#   4. The speeds of bench/neighborhoods' KNN and PCA normals on the 1M
+#      sphere (median of 3, pinned to 1 and 2 cores as there), pcflow and PCL
+#      side by side: to set against the issue 4 table in bench/RESULTS.md.
 #
-#   bash bench/core/run.sh             # everything (about 10 minutes on 2 cores)
+#   bash bench/core/run.sh             # everything (about 15 minutes on 2 cores)
 #   QUICK=1 bash bench/core/run.sh     # 100k / 1M points: a smoke test
 #
 # Needs the pcflow CLI built in build/ (scripts/demo.sh or scripts/test.sh)
@@ -49,10 +52,9 @@ printf 'du: %s bytes\n' "$(du -sb "$out/cache" | cut -f1)"
 say "3. PCA normals (KNN k = 16 -> PCAFrame), peak RSS"
 harnesses="$root/build-bench/bench/neighborhoods/pcflow_neighborhoods"
 pcl="$root/build-peers/pcl_neighborhoods"
-if [[ ! -x "$harnesses" ]]; then
-  cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DPCFLOW_BUILD_BENCH=ON -DPCFLOW_BUILD_TESTS=OFF >/dev/null
-  cmake --build build-bench --target pcflow_neighborhoods -j"$(nproc)" >&2
-fi
+# (re)built every time: the numbers are of the code checked out
+cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DPCFLOW_BUILD_BENCH=ON -DPCFLOW_BUILD_TESTS=OFF >/dev/null
+cmake --build build-bench --target pcflow_neighborhoods -j"$(nproc)" >&2
 if [[ ! -x "$pcl" ]] && dpkg -s libpcl-dev >/dev/null 2>&1; then
   cmake -S bench/neighborhoods/peers -B build-peers -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build build-peers --target pcl_neighborhoods -j"$(nproc)" >&2
@@ -71,3 +73,17 @@ for threads in 1 2; do
   fi
 done
 measure "pcflow-normals-$(tag "$big")-t2" "$harnesses" normals "$data/sphere-$(tag "$big").bin" --threads 2 --repeats 1
+
+say "4. speeds: KNN k = 16 and PCA normals on sphere-$(tag "$n"), median of 3 (seconds)"
+median() { python3 -c 'import json,statistics,sys; print("%.3f" % statistics.median(json.loads(sys.stdin.readline())["seconds"]))'; }
+printf '%-8s %-7s %8s %8s %8s\n' op threads pcflow pcl pcl/pcflow
+for op in knn normals; do
+  for threads in 1 2; do
+    cores=0; [[ "$threads" == 2 ]] && cores=0,1
+    ours=$(taskset -c "$cores" "$harnesses" "$op" "$data/sphere-$(tag "$n").bin" --threads "$threads" --repeats 3 | median)
+    theirs=-
+    [[ -x "$pcl" ]] && theirs=$(taskset -c "$cores" "$pcl" "$op" "$data/sphere-$(tag "$n").bin" --threads "$threads" --repeats 3 | median)
+    ratio=$(python3 -c "print('%.2f' % ($theirs / $ours))" 2>/dev/null || echo -)
+    printf '%-8s %-7s %8s %8s %8s\n' "$op" "$threads" "$ours" "$theirs" "$ratio"
+  done
+done
