@@ -12,10 +12,19 @@ namespace pcflow::cli {
 
 static std::string age(std::filesystem::file_time_type when) {
   const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(std::filesystem::file_time_type::clock::now() - when).count();
+  if (seconds < 0) return "in the future (a clock was off)";
   if (seconds < 120) return std::to_string(seconds) + " s ago";
   if (seconds < 7200) return std::to_string(seconds / 60) + " min ago";
   if (seconds < 172800) return std::to_string(seconds / 3600) + " h ago";
   return std::to_string(seconds / 86400) + " days ago";
+}
+
+// What gc or clear removed, and what it could not (then the exit status is 1).
+static int report(const DiskCache::GcResult& result, std::size_t runs) {
+  std::cout << "removed " << result.removedEntries << " entries and " << result.removedBlobs << " blobs, freed "
+            << formatBytes(result.freedBytes) << "; " << runs << " run records\n";
+  for (const auto& failure : result.failures) std::cerr << "cannot remove " << failure << '\n';
+  return int(result.failures.empty() ? kOk : kRuntimeError);
 }
 
 Command addCacheCommand(CLI::App& app) {
@@ -31,7 +40,7 @@ Command addCacheCommand(CLI::App& app) {
   CLI::App* ls = command->add_subcommand("ls", "List the entries, most recently used first");
   CLI::App* stats = command->add_subcommand("stats", "Entry and blob counts and sizes");
   CLI::App* gc = command->add_subcommand("gc", "Remove stale, old or least recently used entries and run records");
-  gc->add_option("--max-size", args->maxSize, "keep at most this much, e.g. 5G");
+  gc->add_option("--max-size", args->maxSize, "keep at most this much, e.g. 5G (0: remove every entry)");
   gc->add_option("--max-age", args->maxAge, "remove entries unused for longer, e.g. 30d");
   CLI::App* clear = command->add_subcommand("clear", "Remove every entry and run record");
   // `pcflow cache ls --cache-dir D` as well as `pcflow cache --cache-dir D ls`
@@ -58,21 +67,15 @@ Command addCacheCommand(CLI::App& app) {
       std::optional<std::uintmax_t> maxBytes;
       std::optional<std::chrono::seconds> maxAge;
       try {
-        if (!args->maxSize.empty()) maxBytes = parseBytes(args->maxSize);
-        if (!args->maxAge.empty()) maxAge = parseDuration(args->maxAge);
+        if (gc->count("--max-size")) maxBytes = parseBytes(args->maxSize);
+        if (gc->count("--max-age")) maxAge = parseDuration(args->maxAge);
       } catch (const std::invalid_argument& e) {
         std::cerr << "cache gc: " << e.what() << '\n';
         return int(kInvalid);
       }
-      const auto result = cache.gc(maxBytes, maxAge);
-      const std::size_t runs = pruneRunHistory(root, maxAge);
-      std::cout << "removed " << result.removedEntries << " entries and " << result.removedBlobs << " blobs, freed "
-                << formatBytes(result.freedBytes) << "; " << runs << " run records\n";
+      return report(cache.gc(maxBytes, maxAge), pruneRunHistory(root, maxAge));
     } else if (clear->parsed()) {
-      const auto result = cache.clear();
-      const std::size_t runs = clearRunHistory(root);
-      std::cout << "removed " << result.removedEntries << " entries and " << result.removedBlobs << " blobs, freed "
-                << formatBytes(result.freedBytes) << "; " << runs << " run records\n";
+      return report(cache.clear(), clearRunHistory(root));
     }
     return int(kOk);
   };

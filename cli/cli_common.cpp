@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "pcflow/nodes/builtin.hpp"
 #include "pcflow/runtime/progress_printers.hpp"
@@ -70,6 +72,7 @@ static double parseNumberWithSuffix(const std::string& text, std::string& suffix
     throw std::invalid_argument("not a number: '" + text + "'");
   }
   suffix = text.substr(used);
+  if (!std::isfinite(value)) throw std::invalid_argument("not a finite number: '" + text + "'");
   if (value < 0) throw std::invalid_argument("negative: '" + text + "'");
   return value;
 }
@@ -84,7 +87,9 @@ std::uintmax_t parseBytes(const std::string& text) {
   else if (suffix == "G" || suffix == "GB") scale = 1e9;
   else if (suffix == "T" || suffix == "TB") scale = 1e12;
   else throw std::invalid_argument("unknown size unit in '" + text + "' (use K, M, G or T)");
-  return static_cast<std::uintmax_t>(value * scale);
+  // more than 2^64 bytes is "no limit", never a wrapped-around small one
+  constexpr auto most = std::numeric_limits<std::uintmax_t>::max();
+  return value * scale >= static_cast<double>(most) ? most : static_cast<std::uintmax_t>(value * scale);
 }
 
 std::chrono::seconds parseDuration(const std::string& text) {
@@ -96,7 +101,10 @@ std::chrono::seconds parseDuration(const std::string& text) {
   else if (suffix == "h") scale = 3600;
   else if (suffix == "d") scale = 86400;
   else throw std::invalid_argument("unknown duration unit in '" + text + "' (use s, m, h or d)");
-  return std::chrono::seconds(static_cast<std::int64_t>(value * scale));
+  // a longer age than a clock can count is "forever", never a wrapped-around one
+  constexpr auto most = std::numeric_limits<std::chrono::seconds::rep>::max();
+  return std::chrono::seconds(value * scale >= static_cast<double>(most) ? most
+                                                                          : static_cast<std::chrono::seconds::rep>(value * scale));
 }
 
 }  // namespace pcflow::cli

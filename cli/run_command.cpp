@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -30,7 +31,7 @@ struct RunArgs {
   bool dryRun = false;
   bool quiet = false;
   std::string memoryBudget = "2G";
-  std::string cacheMaxSize;  // empty: $PCFLOW_CACHE_MAX_SIZE, else RuntimeOptions' default
+  std::optional<std::string> cacheMaxSize;  // unset: $PCFLOW_CACHE_MAX_SIZE, else RuntimeOptions' default
 };
 
 int run(const RunArgs& args) {
@@ -67,10 +68,10 @@ int run(const RunArgs& args) {
     return kInvalid;
   }
   const char* envMaxSize = std::getenv("PCFLOW_CACHE_MAX_SIZE");
-  const bool fromEnv = args.cacheMaxSize.empty() && envMaxSize && *envMaxSize;
+  const bool fromEnv = !args.cacheMaxSize && envMaxSize && *envMaxSize;
   try {
-    if (!args.cacheMaxSize.empty() || fromEnv)
-      runtimeOptions.cacheMaxBytes = parseBytes(fromEnv ? std::string(envMaxSize) : args.cacheMaxSize);
+    if (args.cacheMaxSize || fromEnv)
+      runtimeOptions.cacheMaxBytes = parseBytes(fromEnv ? std::string(envMaxSize) : *args.cacheMaxSize);
   } catch (const std::invalid_argument& e) {
     std::cerr << (fromEnv ? "PCFLOW_CACHE_MAX_SIZE" : "--cache-max-size") << ": " << e.what() << '\n';
     return kInvalid;

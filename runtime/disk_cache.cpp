@@ -11,6 +11,7 @@
 
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/runtime/build_info.hpp"
+#include "pcflow/runtime/store_file.hpp"
 
 namespace pcflow {
 namespace fs = std::filesystem;
@@ -41,36 +42,45 @@ class DiskBlobs final : public BlobStore {
   void put(const Digest& digest, const void* data, std::size_t size) const override {
     const fs::path path = blobFile(namespace_, digest);
     std::error_code error;
-    if (fs::file_size(path, error) == size && !error) {
+    if (isStoreFile(path) && fs::file_size(path, error) == size) {
       // a blob just referred to again is no orphan for a concurrent gc
       fs::last_write_time(path, fs::file_time_type::clock::now(), error);
       return;
     }
+    // whatever else holds the name (a folder, a FIFO, a link to a device)
+    // is no blob: the rename below cannot replace a folder
+    if (fs::exists(fs::symlink_status(path, error)) && !fs::is_regular_file(fs::symlink_status(path, error)))
+      fs::remove_all(path, error);
     fs::create_directories(path.parent_path());
     AtomicFile file(path);
     file.stream().write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
     file.commit();
   }
   void expect(const Digest& digest, std::size_t size) const override {
+    const fs::path path = blobFile(namespace_, digest);
     std::error_code error;
-    const auto found = fs::file_size(blobFile(namespace_, digest), error);
-    if (error) throw CorruptData("refers to blob " + digest.hex().substr(0, 12) + ", which is gone");
-    if (found != size) throw damaged(digest, "has the wrong size");
+    if (!isStoreFile(path)) throw problem(digest, "is missing or not a regular file");
+    // the entry may be the one that is wrong: the blob stays (a store of
+    // the right size replaces it anyway)
+    if (fs::file_size(path, error) != size) throw problem(digest, "has another size than the entry says");
   }
   void get(const Digest& digest, void* into, std::size_t size) const override {
     std::ifstream in(blobFile(namespace_, digest), std::ios::binary);
     in.read(static_cast<char*>(into), static_cast<std::streamsize>(size));
-    if (!in || in.gcount() != static_cast<std::streamsize>(size))
-      throw CorruptData("refers to blob " + digest.hex().substr(0, 12) + ", which is unreadable");
+    if (!in || in.gcount() != static_cast<std::streamsize>(size)) throw damaged(digest, "cannot be read");
     if (digestOf(into, size) != digest) throw damaged(digest, "fails its digest");
   }
 
  private:
-  // A damaged blob is removed, so that the producer's next store writes it again.
+  static CorruptData problem(const Digest& digest, const std::string& why) {
+    return CorruptData("refers to blob " + digest.hex().substr(0, 12) + ", which " + why);
+  }
+  // A damaged or unreadable blob is removed, so that the producer's next
+  // store writes it again (a store skips a name that is taken).
   CorruptData damaged(const Digest& digest, const std::string& why) const {
     std::error_code ignored;
     fs::remove(blobFile(namespace_, digest), ignored);
-    return CorruptData("refers to blob " + digest.hex().substr(0, 12) + ", which " + why);
+    return problem(digest, why);
   }
   fs::path namespace_;
 };
@@ -78,6 +88,7 @@ class DiskBlobs final : public BlobStore {
 // The header of the entry at `path`, checked; nullopt when damaged.
 // `payloadStart` is where the payloads begin, `fileSize` the file's size.
 std::optional<nlohmann::json> readHeader(const fs::path& path, std::uint64_t& payloadStart, std::uint64_t& fileSize) {
+  if (!isStoreFile(path)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   in.seekg(0, std::ios::end);
@@ -318,17 +329,32 @@ static std::vector<fs::path> namespaces(const fs::path& root) {
   return result;
 }
 
+// Removes `path`, counting it in `result` only if it went, and saying why
+// not in `result.failures` otherwise.
+static bool removeFile(const fs::path& path, std::uintmax_t bytes, DiskCache::GcResult& result) {
+  std::error_code error;
+  if (fs::remove(path, error)) {
+    result.freedBytes += bytes;
+    return true;
+  }
+  if (error) result.failures.push_back(path.string() + ": " + error.message());
+  return false;
+}
+
 static void removeNamespace(const fs::path& folder, DiskCache::GcResult& result) {
   std::error_code error;
-  for (const auto& item : fs::recursive_directory_iterator(folder, error)) {
-    if (!item.is_regular_file(error)) continue;
-    if (item.path().extension() == ".entry")
+  std::vector<std::pair<fs::path, std::uintmax_t>> files;
+  for (const auto& item : fs::recursive_directory_iterator(folder, error))
+    if (!item.is_directory(error)) files.emplace_back(item.path(), item.is_regular_file(error) ? item.file_size(error) : 0);
+  for (const auto& [path, bytes] : files) {
+    if (!removeFile(path, bytes, result)) continue;
+    if (path.extension() == ".entry")
       ++result.removedEntries;
-    else if (item.path().parent_path().parent_path().filename() == "blobs")
+    else if (path.parent_path().parent_path().filename() == "blobs")
       ++result.removedBlobs;
   }
-  result.freedBytes += folderBytes(folder);
   fs::remove_all(folder, error);
+  if (error) result.failures.push_back(folder.string() + ": " + error.message());
 }
 
 DiskCache::Stats DiskCache::stats() const {
@@ -361,10 +387,8 @@ DiskCache::GcResult DiskCache::gc(std::optional<std::uintmax_t> maxBytes,
   if (fs::is_directory(namespace_, error))
     for (const auto& item : fs::recursive_directory_iterator(namespace_, error))
       if (item.is_regular_file(error) && item.path().filename().string().find(".tmp-") != std::string::npos &&
-          now - item.last_write_time(error) > std::chrono::hours(1)) {
-        result.freedBytes += item.file_size(error);
-        fs::remove(item.path(), error);
-      }
+          now - item.last_write_time(error) > std::chrono::hours(1))
+        removeFile(item.path(), item.file_size(error), result);
   removeUnused(maxBytes, maxAge, result);
   return result;
 }
@@ -391,18 +415,15 @@ void DiskCache::removeUnused(std::optional<std::uintmax_t> maxBytes, std::option
   for (const auto& [digest, blob] : stored)
     if (references.count(digest)) total += blob.bytes;
   auto removeBlob = [&](const Blob& blob) {
-    if (fs::remove(blob.path, error)) {
-      ++result.removedBlobs;
-      result.freedBytes += blob.bytes;
-    }
+    if (removeFile(blob.path, blob.bytes, result)) ++result.removedBlobs;
   };
   for (auto entry = kept.rbegin(); entry != kept.rend(); ++entry) {
-    const bool tooOld = maxAge && now - entry->lastUsed > *maxAge;
+    // in seconds: a huge maxAge must not overflow the clock's nanoseconds
+    const bool tooOld = maxAge && std::chrono::duration_cast<std::chrono::seconds>(now - entry->lastUsed) > *maxAge;
     const bool overBudget = maxBytes && total > *maxBytes;
     if (!tooOld && !overBudget) continue;
-    if (!fs::remove(entry->path, error)) continue;
+    if (!removeFile(entry->path, entry->bytes, result)) continue;
     ++result.removedEntries;
-    result.freedBytes += entry->bytes;
     total -= entry->bytes;
     for (const BlobRef& ref : entry->blobs) {
       if (--references[ref.digest] != 0) continue;

@@ -73,6 +73,7 @@ class DiskCache {
     std::size_t removedEntries = 0;
     std::size_t removedBlobs = 0;
     std::uintmax_t freedBytes = 0;
+    std::vector<std::string> failures;  // "path: reason" for each file that could not be removed
   };
   // Removes other builds' namespaces, leftover temp files, entries unused for
   // longer than maxAge, then the least recently used until at most maxBytes

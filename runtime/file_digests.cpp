@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pcflow/geometry/io/atomic_file.hpp"
+#include "pcflow/runtime/store_file.hpp"
 #include "pcflow/graph/path_identity.hpp"
 
 namespace pcflow {
@@ -35,7 +36,7 @@ bool FileDigests::Remembered::trustedFor(const Stat& now) const {
 }
 
 FileDigests::FileDigests(std::filesystem::path store) : store_(std::move(store)) {
-  if (store_.empty()) return;
+  if (store_.empty() || !isStoreFile(store_, kStoreTextMaxBytes)) return;  // saving replaces it
   std::ifstream in(store_);
   std::string line;
   // one entry per line: digest size mtime ctime inode hashed-at path (the

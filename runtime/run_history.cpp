@@ -3,9 +3,11 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <regex>
 
 #include "pcflow/geometry/io/atomic_file.hpp"
 #include "pcflow/graph/digest.hpp"
+#include "pcflow/runtime/store_file.hpp"
 
 namespace pcflow {
 
@@ -37,6 +39,7 @@ void saveRunHistory(const std::filesystem::path& file, const std::filesystem::pa
 }
 
 std::optional<std::vector<NodeRecord>> loadRunHistory(const std::filesystem::path& file) {
+  if (!isStoreFile(file, kStoreTextMaxBytes)) return std::nullopt;
   std::ifstream in(file);
   if (!in) return std::nullopt;
   const auto document = nlohmann::json::parse(in, nullptr, false);
@@ -61,11 +64,15 @@ std::optional<std::vector<NodeRecord>> loadRunHistory(const std::filesystem::pat
   return records;
 }
 
+// The records in root/runs: files named as runHistoryPath names them, and
+// nothing else (runs/ is a common name; other programs' files stay).
 static std::vector<std::filesystem::path> historyFiles(const std::filesystem::path& cacheRoot) {
+  static const std::regex name("[0-9a-f]{24}\\.json");
   std::vector<std::filesystem::path> files;
   std::error_code error;
   for (const auto& item : std::filesystem::directory_iterator(cacheRoot / "runs", error))
-    if (item.is_regular_file(error) && item.path().extension() == ".json") files.push_back(item.path());
+    if (std::regex_match(item.path().filename().string(), name) && !item.is_directory(error))
+      files.push_back(item.path());
   return files;
 }
 
@@ -74,8 +81,12 @@ std::size_t pruneRunHistory(const std::filesystem::path& cacheRoot, std::optiona
   std::error_code error;
   const auto now = std::filesystem::file_time_type::clock::now();
   for (const auto& file : historyFiles(cacheRoot)) {
-    bool stale = maxAge && now - std::filesystem::last_write_time(file, error) > *maxAge;
-    if (!stale) {
+    // in seconds: a huge maxAge must not overflow the clock's nanoseconds
+    bool stale = maxAge && std::chrono::duration_cast<std::chrono::seconds>(
+                               now - std::filesystem::last_write_time(file, error)) > *maxAge;
+    if (!stale && !isStoreFile(file, kStoreTextMaxBytes)) {
+      stale = true;  // not a record pcflow wrote: a FIFO or device under a record's name
+    } else if (!stale) {
       std::ifstream in(file);
       const auto document = nlohmann::json::parse(in, nullptr, false);
       stale = !document.is_object() || !document.contains("pipeline") || !document["pipeline"].is_string() ||
@@ -87,10 +98,12 @@ std::size_t pruneRunHistory(const std::filesystem::path& cacheRoot, std::optiona
 }
 
 std::size_t clearRunHistory(const std::filesystem::path& cacheRoot) {
-  const std::size_t count = historyFiles(cacheRoot).size();
+  std::size_t removed = 0;
   std::error_code error;
-  std::filesystem::remove_all(cacheRoot / "runs", error);
-  return count;
+  for (const auto& file : historyFiles(cacheRoot))
+    if (std::filesystem::remove(file, error)) ++removed;
+  std::filesystem::remove(cacheRoot / "runs", error);  // only if nothing else is in it
+  return removed;
 }
 
 }  // namespace pcflow

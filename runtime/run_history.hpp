@@ -19,10 +19,11 @@ void saveRunHistory(const std::filesystem::path& file, const std::filesystem::pa
 // nullopt when there is none or it cannot be read.
 std::optional<std::vector<NodeRecord>> loadRunHistory(const std::filesystem::path& file);
 
-// Removes root/runs/*.json files older than maxAge, and those whose pipeline
-// file no longer exists (or that do not say which it is); how many.
+// Removes the records (root/runs/<24 hex digits>.json) older than maxAge,
+// and those whose pipeline file no longer exists (or that do not say which
+// it is); how many. Other files in root/runs are never touched.
 std::size_t pruneRunHistory(const std::filesystem::path& cacheRoot, std::optional<std::chrono::seconds> maxAge);
-// Removes root/runs; how many histories it held.
+// Removes every record, and root/runs if nothing else is in it; how many records.
 std::size_t clearRunHistory(const std::filesystem::path& cacheRoot);
 
 }  // namespace pcflow

@@ -2,9 +2,15 @@
 // management through the command line.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "support/cli.hpp"
+#include "support/files.hpp"
 #include "support/test_nodes.hpp"
 
 using pcflow::test::runCli;
@@ -101,4 +107,71 @@ TEST_CASE("pcflow snapshot record, check, accept", "[cli]") {
     CHECK(runCli({"snapshot", "review", "--dir", dir}).out == "no pending snapshots\n");
     CHECK(runCli({"snapshot", "record", kDemo, "--dir", dir}, {.env = {"CI=true"}}).exitCode == 1);
   }
+}
+
+// Found by the hostile review of the blob store: sizes and ages past what a
+// clock or a 64-bit count holds meant "remove everything".
+TEST_CASE("pcflow cache gc: a huge size or age keeps everything, and non-numbers are refused", "[cli]") {
+  pcflow::test::TempDir work;
+  const std::string cache = (work / "cache").string();
+  REQUIRE(runCli({"run", kDemo, "--cache-dir", cache, "--progress", "none", "-q"}, {.cwd = work.path()}).exitCode == 0);
+  for (const char* age : {"365000d", "9999999999s", "1e30d"}) {
+    INFO(age);
+    CHECK_THAT(runCli({"cache", "gc", "--cache-dir", cache, "--max-age", age}).out, Catch::Contains("removed 0 entries"));
+  }
+  for (const char* size : {"18446744073709551615", "99999999999999999999", "1e30", "16777216T"}) {
+    INFO(size);
+    CHECK_THAT(runCli({"cache", "gc", "--cache-dir", cache, "--max-size", size}).out, Catch::Contains("removed 0 entries"));
+  }
+  for (const char* bad : {"nan", "inf", ""}) {
+    INFO("'" << bad << "'");
+    CHECK(runCli({"cache", "gc", "--cache-dir", cache, "--max-size", bad}).exitCode == 2);
+    CHECK(runCli({"cache", "gc", "--cache-dir", cache, "--max-age", bad}).exitCode == 2);
+    CHECK(runCli({"run", kDemo, "--cache-dir", cache, "--cache-max-size", bad, "--progress", "none", "-q"},
+                 {.cwd = work.path()}).exitCode == 2);
+  }
+  CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache}).out, Catch::Contains("entries: 8"));
+}
+
+TEST_CASE("pcflow cache clear leaves other programs' files in runs/ alone", "[cli]") {
+  pcflow::test::TempDir work;
+  const auto cache = work / "project";
+  std::filesystem::create_directories(cache / "runs/exp1");
+  pcflow::test::writeFile(cache / "runs/exp1/events.out", "important");
+  pcflow::test::writeFile(cache / "runs/notes.md", "mine");
+  REQUIRE(runCli({"run", kDemo, "--cache-dir", cache.string(), "--progress", "none", "-q"}, {.cwd = work.path()}).exitCode == 0);
+  CHECK_THAT(runCli({"cache", "clear", "--cache-dir", cache.string()}).out, Catch::Contains("; 1 run records"));
+  CHECK(std::filesystem::exists(cache / "runs/exp1/events.out"));
+  CHECK(std::filesystem::exists(cache / "runs/notes.md"));
+  // and with nothing of anyone's left, runs/ goes too
+  std::filesystem::remove_all(cache / "runs/exp1");
+  std::filesystem::remove(cache / "runs/notes.md");
+  REQUIRE(runCli({"run", kDemo, "--cache-dir", cache.string(), "--progress", "none", "-q"}, {.cwd = work.path()}).exitCode == 0);
+  REQUIRE(runCli({"cache", "clear", "--cache-dir", cache.string()}).exitCode == 0);
+  CHECK_FALSE(std::filesystem::exists(cache / "runs"));
+}
+
+TEST_CASE("pcflow cache ls says an entry used in the future is, and clear says what it could not remove", "[cli]") {
+  pcflow::test::TempDir work;
+  const auto cache = work / "cache";
+  REQUIRE(runCli({"run", kDemo, "--cache-dir", cache.string(), "--progress", "none", "-q"}, {.cwd = work.path()}).exitCode == 0);
+  std::filesystem::path entry;
+  for (const auto& item : std::filesystem::recursive_directory_iterator(cache))
+    if (item.path().extension() == ".entry") entry = item.path();
+  REQUIRE_FALSE(entry.empty());
+  std::filesystem::last_write_time(entry, std::filesystem::file_time_type::clock::now() + std::chrono::hours(24 * 365));
+  const auto ls = runCli({"cache", "ls", "--cache-dir", cache.string()});
+  CHECK_THAT(ls.out, Catch::Contains("in the future"));
+
+  if (::geteuid() == 0) {
+    WARN("running as root, which may remove files from read-only folders: the refusal is not checked");
+    return;
+  }
+  const auto objects = entry.parent_path();
+  std::filesystem::permissions(objects, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  const auto clear = runCli({"cache", "clear", "--cache-dir", cache.string()});
+  std::filesystem::permissions(objects, std::filesystem::perms::owner_all);
+  CHECK(clear.exitCode == 1);
+  CHECK_THAT(clear.err, Catch::Contains("cannot remove"));
+  CHECK_THAT(runCli({"cache", "stats", "--cache-dir", cache.string()}).out, !Catch::Contains("entries: 0"));
 }

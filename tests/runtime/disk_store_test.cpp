@@ -3,6 +3,8 @@
 // found damaged then is a miss that the producer recomputes.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <atomic>
 #include <fstream>
 
@@ -275,7 +277,7 @@ TEST_CASE("store: a damaged or missing blob is a miss that the producer recomput
     CHECK(result.record("sample").outcome == NodeOutcome::computed);
     REQUIRE(result.record("sample").warnings.size() == 1);
     CHECK_THAT(result.record("sample").warnings[0],
-               Catch::Contains(how == "flipped" ? "fails its digest" : "which is gone"));
+               Catch::Contains(how == "flipped" ? "fails its digest" : "is missing"));
     // the recomputed sample stored its blob again, whole
     CHECK(test::readFile(blob) == good);
     Runtime again(tallyRegistry(), {.cacheDir = cache.path()});
@@ -319,4 +321,75 @@ TEST_CASE("store: a blob goes with the last entry that refers to it, and orphans
   CHECK(emptied.removedEntries == 1);
   CHECK(emptied.removedBlobs == 1);
   CHECK(cache.stats().blobBytes == 0);
+}
+
+// Found by the hostile review: what else may sit at a blob's or an entry's
+// name, and how the store gets past it.
+TEST_CASE("store: a folder, a FIFO or a resized file at a blob's name is replaced by the next store", "[runtime][store]") {
+  test::TempDir cache;
+  auto pipeline = [](int k) {
+    return loadPipelineText("pcflow: 1\nnodes:\n"
+                            "  sample: { type: Sample, params: { n: 20000 } }\n"
+                            "  knn: { type: KNN, in: { points: sample }, params: { k: " + std::to_string(k) + " } }\n",
+                            tallyRegistry());
+  };
+  Digest positions;
+  {
+    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
+    const RunResult first = runtime.run(pipeline(8));
+    REQUIRE(first.ok());
+    const auto& cloud = first.output("sample").as<PointCloud>();
+    positions = digestOf(cloud.positions().data(), cloud.size() * sizeof(Vec3));
+  }
+  const auto blob = DiskCache(cache.path()).blobPath(positions);
+  const std::string good = test::readFile(blob);
+  int k = 3;
+  for (const std::string how : {"folder", "fifo", "half"}) {
+    INFO(how);
+    std::filesystem::remove_all(blob);
+    if (how == "folder") {
+      std::filesystem::create_directories(blob);
+      test::writeFile(blob / "x", "x");
+    } else if (how == "fifo") {
+      REQUIRE(::mkfifo(blob.c_str(), 0600) == 0);
+    } else {
+      test::writeFile(blob, good.substr(0, good.size() / 2));
+    }
+    Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
+    const RunResult result = fresh.run(pipeline(++k));
+    REQUIRE(result.ok());
+    CHECK(result.record("sample").outcome == NodeOutcome::computed);
+    for (const auto& warning : result.record("sample").warnings) CHECK_THAT(warning, !Catch::Contains("could not store"));
+    CHECK(test::readFile(blob) == good);
+    Runtime again(tallyRegistry(), {.cacheDir = cache.path()});
+    CHECK(again.run(pipeline(++k)).record("sample").outcome == NodeOutcome::diskHit);
+  }
+}
+
+TEST_CASE("store: a FIFO at an entry's or the stat cache's name is no hit and no hang", "[runtime][store]") {
+  test::TempDir cache;
+  test::TempDir data;
+  const auto input = data / "points.xyz";
+  test::writeFile(input, "0 0 0\n1 0 0\n0 1 0\n1 1 0\n");
+  const Pipeline pipeline = loadPipelineText(
+      "pcflow: 1\nnodes:\n  raw: { type: ReadPoints, params: { path: " + input.string() + " } }\n", tallyRegistry());
+  Digest key;
+  {
+    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
+    key = runtime.run(pipeline).record("raw").key;
+  }
+  const DiskCache store(cache.path());
+  const auto entry = store.entryPath(key);
+  const auto statCache = store.namespaceDir() / "file-digests.txt";
+  REQUIRE(std::filesystem::exists(statCache));
+  for (const auto& path : {entry, statCache}) {
+    std::filesystem::remove(path);
+    REQUIRE(::mkfifo(path.c_str(), 0600) == 0);
+  }
+  Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
+  const RunResult result = fresh.run(pipeline);
+  REQUIRE(result.ok());
+  CHECK(result.record("raw").outcome == NodeOutcome::computed);
+  CHECK(std::filesystem::is_regular_file(entry));
+  CHECK(std::filesystem::is_regular_file(statCache));
 }

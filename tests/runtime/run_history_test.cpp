@@ -30,7 +30,7 @@ TEST_CASE("run history: gc prunes records of pipelines that are gone, and old on
   std::filesystem::remove(gone);
   std::filesystem::last_write_time(runHistoryPath(root, old, {}),
                                    std::filesystem::file_time_type::clock::now() - std::chrono::hours(48));
-  test::writeFile(root / "runs" / "0123.json", "{\"nodes\": []}");  // says not whose: unusable
+  test::writeFile(root / "runs" / "0123456789abcdef01234567.json", "{\"nodes\": []}");  // says not whose: unusable
 
   CHECK(pruneRunHistory(root, std::nullopt) == 2);  // gone.yaml's and the anonymous one
   CHECK(std::filesystem::exists(runHistoryPath(root, old, {})));
