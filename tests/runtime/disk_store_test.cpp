@@ -219,6 +219,23 @@ std::unique_ptr<CachedOutputs> holding(const PointCloud& cloud) {
 
 Digest keyOf(int n) { return Hasher().text("test key").u64(static_cast<std::uint64_t>(n)).finish(); }
 
+// Sample (20000 points) -> KNN with `k` neighbors.
+Pipeline sampleAndKnn(int k) {
+  return loadPipelineText("pcflow: 1\nnodes:\n"
+                          "  sample: { type: Sample, params: { n: 20000 } }\n"
+                          "  knn: { type: KNN, in: { points: sample }, params: { k: " + std::to_string(k) + " } }\n",
+                          tallyRegistry());
+}
+
+// Runs sampleAndKnn(8) into the store at `cache`; the digest of the sample's positions blob.
+Digest storeSampleAndKnn(const std::filesystem::path& cache) {
+  Runtime runtime(tallyRegistry(), {.cacheDir = cache});
+  const RunResult first = runtime.run(sampleAndKnn(8));
+  REQUIRE(first.ok());
+  const auto& cloud = first.output("sample").as<PointCloud>();
+  return digestOf(cloud.positions().data(), cloud.size() * sizeof(Vec3));
+}
+
 }  // namespace
 
 TEST_CASE("store: an array shared by two nodes' outputs is stored once", "[runtime][store]") {
@@ -244,20 +261,7 @@ TEST_CASE("store: an array shared by two nodes' outputs is stored once", "[runti
 
 TEST_CASE("store: a damaged or missing blob is a miss that the producer recomputes", "[runtime][store]") {
   test::TempDir cache;
-  auto pipeline = [](int k) {
-    return loadPipelineText("pcflow: 1\nnodes:\n"
-                            "  sample: { type: Sample, params: { n: 20000 } }\n"
-                            "  knn: { type: KNN, in: { points: sample }, params: { k: " + std::to_string(k) + " } }\n",
-                            tallyRegistry());
-  };
-  Digest positions;
-  {
-    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
-    const RunResult first = runtime.run(pipeline(8));
-    REQUIRE(first.ok());
-    const auto& cloud = first.output("sample").as<PointCloud>();
-    positions = digestOf(cloud.positions().data(), cloud.size() * sizeof(Vec3));
-  }
+  const Digest positions = storeSampleAndKnn(cache.path());
   const auto blob = DiskCache(cache.path()).blobPath(positions);
   REQUIRE(std::filesystem::exists(blob));
   const std::string good = test::readFile(blob);
@@ -272,7 +276,7 @@ TEST_CASE("store: a damaged or missing blob is a miss that the producer recomput
     }
     // knn changes, so it runs and reads sample's stored cloud
     Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
-    const RunResult result = fresh.run(pipeline(how == "flipped" ? 6 : 7));
+    const RunResult result = fresh.run(sampleAndKnn(how == "flipped" ? 6 : 7));
     REQUIRE(result.ok());
     CHECK(result.record("sample").outcome == NodeOutcome::computed);
     REQUIRE(result.record("sample").warnings.size() == 1);
@@ -281,7 +285,7 @@ TEST_CASE("store: a damaged or missing blob is a miss that the producer recomput
     // the recomputed sample stored its blob again, whole
     CHECK(test::readFile(blob) == good);
     Runtime again(tallyRegistry(), {.cacheDir = cache.path()});
-    CHECK(again.run(pipeline(5)).record("sample").outcome == NodeOutcome::diskHit);
+    CHECK(again.run(sampleAndKnn(5)).record("sample").outcome == NodeOutcome::diskHit);
   }
 }
 
@@ -327,20 +331,7 @@ TEST_CASE("store: a blob goes with the last entry that refers to it, and orphans
 // name, and how the store gets past it.
 TEST_CASE("store: a folder, a FIFO or a resized file at a blob's name is replaced by the next store", "[runtime][store]") {
   test::TempDir cache;
-  auto pipeline = [](int k) {
-    return loadPipelineText("pcflow: 1\nnodes:\n"
-                            "  sample: { type: Sample, params: { n: 20000 } }\n"
-                            "  knn: { type: KNN, in: { points: sample }, params: { k: " + std::to_string(k) + " } }\n",
-                            tallyRegistry());
-  };
-  Digest positions;
-  {
-    Runtime runtime(tallyRegistry(), {.cacheDir = cache.path()});
-    const RunResult first = runtime.run(pipeline(8));
-    REQUIRE(first.ok());
-    const auto& cloud = first.output("sample").as<PointCloud>();
-    positions = digestOf(cloud.positions().data(), cloud.size() * sizeof(Vec3));
-  }
+  const Digest positions = storeSampleAndKnn(cache.path());
   const auto blob = DiskCache(cache.path()).blobPath(positions);
   const std::string good = test::readFile(blob);
   int k = 3;
@@ -356,13 +347,13 @@ TEST_CASE("store: a folder, a FIFO or a resized file at a blob's name is replace
       test::writeFile(blob, good.substr(0, good.size() / 2));
     }
     Runtime fresh(tallyRegistry(), {.cacheDir = cache.path()});
-    const RunResult result = fresh.run(pipeline(++k));
+    const RunResult result = fresh.run(sampleAndKnn(++k));
     REQUIRE(result.ok());
     CHECK(result.record("sample").outcome == NodeOutcome::computed);
     for (const auto& warning : result.record("sample").warnings) CHECK_THAT(warning, !Catch::Contains("could not store"));
     CHECK(test::readFile(blob) == good);
     Runtime again(tallyRegistry(), {.cacheDir = cache.path()});
-    CHECK(again.run(pipeline(++k)).record("sample").outcome == NodeOutcome::diskHit);
+    CHECK(again.run(sampleAndKnn(++k)).record("sample").outcome == NodeOutcome::diskHit);
   }
 }
 
