@@ -10,21 +10,28 @@
 #include "pcflow/geometry/implicit_curvature.hpp"
 #include "pcflow/geometry/parallel.hpp"
 #include "pcflow/geometry/random.hpp"
+#include "pcflow/geometry/shape_fields.hpp"
 
 namespace pcflow {
+
+using shape_fields::HeightDerivatives;
+using shape_fields::heightField;
+
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-constexpr std::array<std::string_view, 11> kShapeNames = {"sphere", "torus",      "ellipsoid", "plane",
-                                                          "wave1",  "wave2",      "sharp",     "paraboloid",
-                                                          "saddle", "hyperboloid", "goursat"};
+constexpr std::array<std::string_view, 13> kShapeNames = {
+    "sphere", "torus",  "ellipsoid",  "plane",       "wave1",   "wave2", "sharp",
+    "paraboloid", "saddle", "hyperboloid", "goursat", "cube", "rounded_box"};
 
-// A sample and the first two derivatives of its implicit function there.
+// A sample and the first two derivatives of its implicit function there;
+// edgeDistance for the shapes with edges.
 struct SurfacePoint {
   Vec3 position;
   Vec3 gradient;
   Mat3 hessian;
+  double edgeDistance = 0;
 };
 
 // Uniform on the unit sphere by Archimedes' hat-box theorem: z uniform in
@@ -141,61 +148,57 @@ SurfacePoint sampleGoursat(Random& rng) {
           Mat3((kGoursatExtent * kGoursatExtent * hessianDiagonal).asDiagonal())};
 }
 
-// f and its first two derivatives at (x, y).
-struct HeightDerivatives {
-  double f = 0, fx = 0, fy = 0, fxx = 0, fxy = 0, fyy = 0;
-};
-
-HeightDerivatives heightField(const SampleOptions& options, double x, double y) {
-  HeightDerivatives h;
-  switch (options.shape) {
-    case Shape::wave1: {
-      const double amplitude = options.waveAmplitude, frequency = options.waveFrequency;
-      const double c = std::cos(frequency * x), s = std::sin(frequency * x);
-      h.f = amplitude * c;
-      h.fx = -amplitude * frequency * s;
-      h.fxx = -amplitude * frequency * frequency * c;
-      break;
-    }
-    case Shape::wave2: {
-      const double amplitude = options.waveAmplitude, frequency = options.waveFrequency;
-      const double cx = std::cos(frequency * x), sx = std::sin(frequency * x);
-      const double cy = std::cos(frequency * y), sy = std::sin(frequency * y);
-      const double curvatureScale = amplitude * frequency * frequency;
-      h.f = amplitude * cx * cy;
-      h.fx = -amplitude * frequency * sx * cy;
-      h.fy = -amplitude * frequency * cx * sy;
-      h.fxx = -curvatureScale * cx * cy;
-      h.fyy = -curvatureScale * cx * cy;
-      h.fxy = curvatureScale * sx * sy;
-      break;
-    }
-    case Shape::sharp: {
-      // f = -g(x - c) - g(x + c), g(t) = exp(-t^2/s^2),
-      // g'(t) = -2t/s^2 g(t), g''(t) = (4t^2/s^4 - 2/s^2) g(t).
-      const double sq = options.sharpWidth * options.sharpWidth;
-      for (const double t : {x - options.sharpCenter, x + options.sharpCenter}) {
-        const double g = std::exp(-t * t / sq);
-        h.f -= g;
-        h.fx += 2 * t / sq * g;
-        h.fxx -= (4 * t * t / (sq * sq) - 2 / sq) * g;
-      }
-      break;
-    }
-    case Shape::paraboloid:
-    case Shape::saddle: {
-      const double a = options.quadricCoefficient, sign = options.shape == Shape::saddle ? -1.0 : 1.0;
-      h.f = a * (x * x + sign * y * y);
-      h.fx = 2 * a * x;
-      h.fy = 2 * sign * a * y;
-      h.fxx = 2 * a;
-      h.fyy = 2 * sign * a;
-      break;
-    }
-    default:  // plane: f = 0
-      break;
+// The rounded box (the cube is its radius 0): the points at distance ρ from
+// the inner box [-a, a]^3. Its area is 6 (2a)^2 on the faces, 12 (π/2) ρ 2a
+// on the quarter-cylinder fillets and 4πρ^2 on the eight sphere octants; a
+// part is drawn with probability proportional to its area, then a point
+// uniform on it: (u, v) uniform on a face; on a fillet the arc length ρθ and
+// the position along the edge, both uniform (a cylinder's area element is
+// ρ dθ dt); at the corners a uniform direction w, whose octant picks the
+// corner c = a sign(w) and gives the point c + ρ w.
+// Implicit functions of the parts: a face F = ±x_k - h (∇F = ±e_k, ∇²F = 0);
+// a fillet along e_k through c, F = |P(x - c)|^2 - ρ^2 with P = I - e_k e_k^T
+// (∇F = 2ρ n, ∇²F = 2P: curvature 1/ρ around the edge, 0 along it); a
+// corner F = |x - c|^2 - ρ^2 (∇F = 2ρ n, ∇²F = 2I: umbilic 1/ρ).
+SurfacePoint sampleBox(const SampleOptions& options, Random& rng) {
+  const double a = shape_fields::boxInnerHalfSide(options), rho = shape_fields::boxRoundingRadius(options);
+  const double faceArea = 24 * a * a, filletArea = 12 * std::numbers::pi * a * rho,
+               cornerArea = 4 * std::numbers::pi * rho * rho;
+  const double part = rng.uniform() * (faceArea + filletArea + cornerArea);
+  SurfacePoint point;
+  if (part < faceArea) {
+    const int face = std::min(5, static_cast<int>(6 * rng.uniform()));
+    const int axis = face / 2;
+    const double sign = face % 2 ? -1.0 : 1.0;
+    const double u = rng.uniform(-a, a), v = rng.uniform(-a, a);
+    point.position[axis] = sign * (a + rho);
+    point.position[(axis + 1) % 3] = u;
+    point.position[(axis + 2) % 3] = v;
+    point.gradient = sign * Vec3::Unit(axis);
+    point.hessian = Mat3::Zero();
+    point.edgeDistance = std::min(a - std::abs(u), a - std::abs(v));
+  } else if (part < faceArea + filletArea) {
+    const int edge = std::min(11, static_cast<int>(12 * rng.uniform()));
+    const int axis = edge / 4, first = (axis + 1) % 3, second = (axis + 2) % 3;
+    const double firstSign = edge & 1 ? -1.0 : 1.0, secondSign = edge & 2 ? -1.0 : 1.0;
+    const double alongEdge = rng.uniform(-a, a), angle = rng.uniform(0, 0.5 * std::numbers::pi);
+    const Vec3 normal = firstSign * std::cos(angle) * Vec3::Unit(first) + secondSign * std::sin(angle) * Vec3::Unit(second);
+    Vec3 centre = Vec3::Zero();
+    centre[axis] = alongEdge;
+    centre[first] = firstSign * a;
+    centre[second] = secondSign * a;
+    point.position = centre + rho * normal;
+    point.gradient = 2 * rho * normal;
+    point.hessian = 2 * (Mat3::Identity() - Vec3::Unit(axis) * Vec3::Unit(axis).transpose());
+  } else {
+    const Vec3 direction = unitSpherePoint(rng);
+    const Vec3 corner(std::copysign(a, direction.x()), std::copysign(a, direction.y()),
+                      std::copysign(a, direction.z()));
+    point.position = corner + rho * direction;
+    point.gradient = 2 * rho * direction;
+    point.hessian = 2 * Mat3::Identity();
   }
-  return h;
+  return point;
 }
 
 // A proven upper bound of the area stretch sqrt(1 + |∇f|^2) on the domain,
@@ -262,7 +265,9 @@ void requireFinite(double value, const char* name) {
                                 std::to_string(value));
 }
 
-void validate(const SampleOptions& options) {
+}  // namespace
+
+void validateShapeOptions(const SampleOptions& options) {
   switch (options.shape) {
     case Shape::sphere:
       requirePositive(options.radius, "radius");
@@ -281,6 +286,17 @@ void validate(const SampleOptions& options) {
                                     std::to_string(options.hyperboloidWaist));
       break;
     case Shape::goursat: break;
+    case Shape::cube:
+    case Shape::rounded_box:
+      requirePositive(options.boxSide, "boxSide");
+      if (options.shape == Shape::rounded_box) {
+        requirePositive(options.roundingRadius, "roundingRadius");
+        if (!(options.roundingRadius < 0.5 * options.boxSide))
+          throw std::invalid_argument(
+              "sampleShape: the rounded box needs roundingRadius < boxSide / 2 (flat faces left), got radius " +
+              std::to_string(options.roundingRadius) + ", side " + std::to_string(options.boxSide));
+      }
+      break;
     case Shape::ellipsoid:
       requirePositive(options.semiAxes.x(), "semiAxes.x");
       requirePositive(options.semiAxes.y(), "semiAxes.y");
@@ -307,10 +323,8 @@ void validate(const SampleOptions& options) {
   }
 }
 
-}  // namespace
-
 SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progress) {
-  validate(options);
+  validateShapeOptions(options);
   const std::size_t count = options.count;
   SampledShape result;
   result.positions.resize(count);
@@ -321,6 +335,7 @@ SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progres
   result.kmax.resize(count);
   result.meanCurvature.resize(count);
   result.gaussCurvature.resize(count);
+  if (hasEdges(options.shape)) result.edgeDistance.resize(count);
 
   const double bound = stretchBound(options);
   parallelFor(
@@ -334,6 +349,8 @@ SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progres
           case Shape::ellipsoid: point = sampleEllipsoid(options, rng); break;
           case Shape::hyperboloid: point = sampleHyperboloid(options, rng); break;
           case Shape::goursat: point = sampleGoursat(rng); break;
+          case Shape::cube:
+          case Shape::rounded_box: point = sampleBox(options, rng); break;
           case Shape::plane:
           case Shape::wave1:
           case Shape::wave2:
@@ -350,10 +367,104 @@ SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progres
         result.kmax[i] = truth.kmax;
         result.meanCurvature[i] = truth.meanCurvature;
         result.gaussCurvature[i] = truth.gaussCurvature;
+        if (!result.edgeDistance.empty()) result.edgeDistance[i] = point.edgeDistance;
       },
       progress);
   return result;
 }
+
+bool hasEdges(Shape shape) { return shape == Shape::cube || shape == Shape::rounded_box; }
+
+namespace shape_fields {
+
+HeightDerivatives heightField(const SampleOptions& options, double x, double y) {
+  HeightDerivatives h;
+  switch (options.shape) {
+    case Shape::wave1: {
+      const double amplitude = options.waveAmplitude, frequency = options.waveFrequency;
+      const double c = std::cos(frequency * x), s = std::sin(frequency * x);
+      h.f = amplitude * c;
+      h.fx = -amplitude * frequency * s;
+      h.fxx = -amplitude * frequency * frequency * c;
+      break;
+    }
+    case Shape::wave2: {
+      const double amplitude = options.waveAmplitude, frequency = options.waveFrequency;
+      const double cx = std::cos(frequency * x), sx = std::sin(frequency * x);
+      const double cy = std::cos(frequency * y), sy = std::sin(frequency * y);
+      const double curvatureScale = amplitude * frequency * frequency;
+      h.f = amplitude * cx * cy;
+      h.fx = -amplitude * frequency * sx * cy;
+      h.fy = -amplitude * frequency * cx * sy;
+      h.fxx = -curvatureScale * cx * cy;
+      h.fyy = -curvatureScale * cx * cy;
+      h.fxy = curvatureScale * sx * sy;
+      break;
+    }
+    case Shape::sharp: {
+      // f = -g(x - c) - g(x + c), g(t) = exp(-t^2/s^2),
+      // g'(t) = -2t/s^2 g(t), g''(t) = (4t^2/s^4 - 2/s^2) g(t).
+      const double sq = options.sharpWidth * options.sharpWidth;
+      for (const double t : {x - options.sharpCenter, x + options.sharpCenter}) {
+        const double g = std::exp(-t * t / sq);
+        h.f -= g;
+        h.fx += 2 * t / sq * g;
+        h.fxx -= (4 * t * t / (sq * sq) - 2 / sq) * g;
+      }
+      break;
+    }
+    case Shape::paraboloid:
+    case Shape::saddle: {
+      const double a = options.quadricCoefficient, sign = options.shape == Shape::saddle ? -1.0 : 1.0;
+      h.f = a * (x * x + sign * y * y);
+      h.fx = 2 * a * x;
+      h.fy = 2 * sign * a * y;
+      h.fxx = 2 * a;
+      h.fyy = 2 * sign * a;
+      break;
+    }
+    default:  // plane: f = 0
+      break;
+  }
+  return h;
+}
+
+bool isHeightField(Shape shape) {
+  switch (shape) {
+    case Shape::plane:
+    case Shape::wave1:
+    case Shape::wave2:
+    case Shape::sharp:
+    case Shape::paraboloid:
+    case Shape::saddle: return true;
+    default: return false;
+  }
+}
+
+const double kGoursatScale = kGoursatExtent;
+
+double goursatValue(const Vec3& x) {
+  const Vec3 y = kGoursatScale * x;
+  return y.array().pow(4).sum() - y.squaredNorm() - 0.5;
+}
+
+Vec3 goursatGradient(const Vec3& x) {
+  const Vec3 y = kGoursatScale * x;
+  return kGoursatScale * (4 * y.array().cube() - 2 * y.array());
+}
+
+Mat3 goursatHessian(const Vec3& x) {
+  const Vec3 y = kGoursatScale * x;
+  return Mat3((kGoursatScale * kGoursatScale * (12 * y.array().square() - 2)).matrix().asDiagonal());
+}
+
+double boxRoundingRadius(const SampleOptions& options) {
+  return options.shape == Shape::rounded_box ? options.roundingRadius : 0.0;
+}
+
+double boxInnerHalfSide(const SampleOptions& options) { return 0.5 * options.boxSide - boxRoundingRadius(options); }
+
+}  // namespace shape_fields
 
 std::string_view shapeName(Shape shape) {
   const auto index = static_cast<std::size_t>(shape);

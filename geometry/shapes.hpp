@@ -11,6 +11,11 @@
 //   ellipsoid  x^2/a^2 + y^2/b^2 + z^2/c^2 = 1                semiAxes (a, b, c)
 //   hyperboloid  x^2 + y^2 - z^2 = a^2, |z| <= sqrt(1 - a^2)  hyperboloidWaist a (one sheet, K < 0)
 //   goursat    |s x|_4^4 - |s x|^2 - 1/2 = 0, s = 1.272       (a rounded cube, K of both signs)
+//   cube       the surface of [-h, h]^3, h = side/2              boxSide (sharp edges and corners)
+//   rounded_box  the points at distance ρ from the inner box [-a, a]^3, a = h - ρ:
+//              flat faces, quarter-cylinder fillets of radius ρ along the 12
+//              edges, sphere octants of radius ρ at the 8 corners; it spans
+//              [-h, h]^3 like the cube                          boxSide, roundingRadius ρ
 // and height fields z = f(x, y) over (x, y) in [-w, w]^2 (halfWidth w):
 //   plane      f = 0
 //   wave1      f = A cos(ω x)                                waveAmplitude A, waveFrequency ω
@@ -19,11 +24,22 @@
 //   paraboloid f = a (x^2 + y^2)                             quadricCoefficient a
 //   saddle     f = a (x^2 - y^2)                             quadricCoefficient a
 // With the defaults the torus spans [-1.35, 1.35] in x and y and sharp dips
-// to z ≈ -1.02 near x = ±0.1; all others lie in [-1, 1]^3 (hyperboloid and
-// goursat touch its faces).
+// to z ≈ -1.02 near x = ±0.1; all others lie in [-1, 1]^3 (hyperboloid,
+// goursat, cube and rounded_box touch its faces).
+//
+// Edge distance (SampledShape::edgeDistance, cube and rounded_box only): on
+// the cube, the Euclidean distance from the sample to the nearest of the 12
+// edges; on the rounded box, the distance to the nearest fillet (0 on a
+// fillet or a corner; on a face, the distance within the face to the line
+// where a fillet begins, which is also the Euclidean distance to the nearest
+// point of any fillet). With ρ -> 0 the second tends to the first. Both are
+// min(a - |u|, a - |v|) for a face sample with in-face coordinates (u, v).
 //
 // Conventions (those of implicit_curvature.hpp): closed shapes have outward
-// normals, height fields the normal with n_z > 0; curvature is positive
+// normals, height fields the normal with n_z > 0 (the hyperboloid: away from
+// its axis); the cube's faces and the rounded box's flat faces have zero
+// curvature, its fillets kmin = 0 along the edge and kmax = 1/ρ around it,
+// its corners kmin = kmax = 1/ρ; curvature is positive
 // where the surface bends away from the normal (outward sphere: +1/R);
 // kmin <= kmax, H = (kmin + kmax)/2, K = kmin kmax; (dmin, dmax, normal) is
 // right-handed and orthonormal, and on umbilic points (sphere, plane) it is
@@ -45,7 +61,9 @@
 
 namespace pcflow {
 
-enum class Shape { sphere, torus, ellipsoid, plane, wave1, wave2, sharp, paraboloid, saddle, hyperboloid, goursat };
+enum class Shape {
+  sphere, torus, ellipsoid, plane, wave1, wave2, sharp, paraboloid, saddle, hyperboloid, goursat, cube, rounded_box
+};
 
 struct SampleOptions {
   Shape shape = Shape::sphere;
@@ -64,6 +82,9 @@ struct SampleOptions {
   double sharpWidth = 0.1;        // sharp: s > 0 (the default s^2 = 0.01)
   double quadricCoefficient = 0.5;  // paraboloid, saddle: a (z in [0, 1] and [-0.5, 0.5] with w = 1)
   double hyperboloidWaist = 0.5;    // hyperboloid: the narrowest ring's radius a, 0 < a < 1
+
+  double boxSide = 2;             // cube, rounded_box: the box spans [-side/2, side/2]^3
+  double roundingRadius = 0.2;    // rounded_box: ρ, 0 < ρ < side/2
 };
 
 // One array per quantity, all of length `count`; names follow the
@@ -77,13 +98,23 @@ struct SampledShape {
   std::vector<double> kmax;
   std::vector<double> meanCurvature;   // (kmin + kmax) / 2
   std::vector<double> gaussCurvature;  // kmin kmax
+  // cube, rounded_box: the distance to the nearest edge (see above); empty
+  // for the shapes without edges.
+  std::vector<double> edgeDistance;
 };
+
+// Whether the shape has edges (cube, rounded_box): SampledShape::edgeDistance is filled.
+bool hasEdges(Shape shape);
+
+// Throws std::invalid_argument when a parameter of options.shape is out of
+// its range (what sampleShape and the distances of shape_distance.hpp check).
+void validateShapeOptions(const SampleOptions& options);
 
 // Samples options.count points uniformly by area on options.shape, in
 // parallel; progress receives the number of samples finished. Throws
 // std::invalid_argument when a parameter of the chosen shape is out of its
-// range (non-positive radius, r >= R, ...); parameters of other shapes are
-// ignored.
+// range (non-positive radius, r >= R, ρ >= side/2, ...); parameters of other
+// shapes are ignored.
 SampledShape sampleShape(const SampleOptions& options, const ProgressFn& progress = {});
 
 // A torus with axis z as an nu × nv grid of quads, two triangles each,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -28,8 +29,9 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-const auto kAllShapes = {Shape::sphere, Shape::torus,  Shape::ellipsoid,  Shape::plane,       Shape::wave1,  Shape::wave2,
-                         Shape::sharp,  Shape::paraboloid, Shape::saddle, Shape::hyperboloid, Shape::goursat};
+const auto kAllShapes = {Shape::sphere, Shape::torus,       Shape::ellipsoid, Shape::plane, Shape::wave1,
+                         Shape::wave2,  Shape::sharp,       Shape::paraboloid, Shape::saddle, Shape::hyperboloid,
+                         Shape::goursat, Shape::cube,       Shape::rounded_box};
 
 // The Goursat-like quartic written out again: G(x) = x^4 + y^4 + z^4 - |x|^2 - 1/2
 // at s x, s = 1.2720196 (the samples are the scaled surface x = y / s).
@@ -87,6 +89,21 @@ SampleOptions optionsFor(Shape shape, std::size_t count, std::uint64_t seed = 1)
   return options;
 }
 
+// The rounded box is the set at distance ρ from the inner box [-a, a]^3.
+double innerHalfSide(const SampleOptions& o) { return 0.5 * o.boxSide - o.roundingRadius; }
+Vec3 clampToInnerBox(const SampleOptions& o, const Vec3& p) {
+  const double a = innerHalfSide(o);
+  return p.cwiseMax(Vec3::Constant(-a)).cwiseMin(Vec3::Constant(a));
+}
+
+// The cube's face normal: the axis of the largest |p_k|.
+Vec3 cubeFaceNormal(const Vec3& p) {
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(p[k]) > std::abs(p[axis])) axis = k;
+  return std::copysign(1.0, p[axis]) * Vec3::Unit(axis);
+}
+
 // The implicit function of each shape (its zero set is the surface), and an
 // outward (closed) or upward (height field) vector along its gradient.
 double implicitValue(const SampleOptions& o, const Vec3& p) {
@@ -100,6 +117,8 @@ double implicitValue(const SampleOptions& o, const Vec3& p) {
     case Shape::hyperboloid:
       return p.x() * p.x() + p.y() * p.y() - p.z() * p.z() - o.hyperboloidWaist * o.hyperboloidWaist;
     case Shape::goursat: return goursatValue(p);
+    case Shape::cube: return p.cwiseAbs().maxCoeff() - 1;
+    case Shape::rounded_box: return (p - clampToInnerBox(o, p)).norm() - o.roundingRadius;
     default: return p.z() - heightOf(o.shape, p.x(), p.y()).f;
   }
 }
@@ -115,6 +134,8 @@ Vec3 outwardDirection(const SampleOptions& o, const Vec3& p) {
     case Shape::ellipsoid: return p.cwiseQuotient(o.semiAxes.cwiseProduct(o.semiAxes));
     case Shape::hyperboloid: return {p.x(), p.y(), -p.z()};
     case Shape::goursat: return goursatGradient(p);
+    case Shape::cube: return cubeFaceNormal(p);
+    case Shape::rounded_box: return p - clampToInnerBox(o, p);
     default: {
       const Height h = heightOf(o.shape, p.x(), p.y());
       return {-h.fx, -h.fy, 1};
@@ -131,7 +152,7 @@ bool sameBits(const SampledShape& a, const SampledShape& b) {
   return sameBits(a.positions, b.positions) && sameBits(a.normal, b.normal) &&
          sameBits(a.dmin, b.dmin) && sameBits(a.dmax, b.dmax) && sameBits(a.kmin, b.kmin) &&
          sameBits(a.kmax, b.kmax) && sameBits(a.meanCurvature, b.meanCurvature) &&
-         sameBits(a.gaussCurvature, b.gaussCurvature);
+         sameBits(a.gaussCurvature, b.gaussCurvature) && sameBits(a.edgeDistance, b.edgeDistance);
 }
 
 // Fraction of samples with predicate(p) true, and the check that it matches
@@ -196,7 +217,8 @@ TEST_CASE("every sample lies on its surface with an exact, consistent frame", "[
       outward = outward && n.z() > 0;
       inDomain = inDomain && std::abs(p.x()) <= 1 && std::abs(p.y()) <= 1;
     }
-    if (shape == Shape::hyperboloid || shape == Shape::goursat) inDomain = inDomain && p.cwiseAbs().maxCoeff() <= 1;
+    if (shape == Shape::hyperboloid || shape == Shape::goursat || shape == Shape::cube || shape == Shape::rounded_box)
+      inDomain = inDomain && p.cwiseAbs().maxCoeff() <= 1;
     for (const double error :
          {std::abs(s.dmin[i].norm() - 1), std::abs(s.dmax[i].norm() - 1),
           std::abs(s.dmin[i].dot(s.dmax[i])), std::abs(s.dmin[i].dot(n)),
@@ -352,6 +374,106 @@ TEST_CASE("ground truth matches each shape's closed forms", "[shapes]") {
   }
 }
 
+namespace {
+
+// Distance from p to the segment from a to b.
+double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * (b - a))).norm();
+}
+
+// The 12 segments of the box [-h, h]^3's edges, shifted out by `offset`
+// along the first (or second) side normal: with offset 0 the cube's edges;
+// with offset ρ about the inner box of half side h the 24 lines where the
+// rounded box's fillets meet its faces.
+std::vector<std::pair<Vec3, Vec3>> edgeSegments(double h, double firstOffset, double secondOffset) {
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double s1 : {-1.0, 1.0})
+      for (const double s2 : {-1.0, 1.0}) {
+        Vec3 a = Vec3::Zero();
+        a[(axis + 1) % 3] = s1 * (h + firstOffset);
+        a[(axis + 2) % 3] = s2 * (h + secondOffset);
+        Vec3 b = a;
+        a[axis] = -h;
+        b[axis] = h;
+        segments.emplace_back(a, b);
+      }
+  return segments;
+}
+
+double nearestSegment(const Vec3& p, const std::vector<std::pair<Vec3, Vec3>>& segments) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : segments) nearest = std::min(nearest, segmentDistance(p, a, b));
+  return nearest;
+}
+
+}  // namespace
+
+TEST_CASE("cube and rounded box: exact normals, curvature and edge distance", "[shapes]") {
+  constexpr std::size_t count = 20000;
+  SECTION("cube: flat faces, edge distance = the nearest of the 12 edges") {
+    const SampledShape s = pcflow::sampleShape(optionsFor(Shape::cube, count));
+    REQUIRE(s.edgeDistance.size() == count);
+    const auto edges = edgeSegments(1, 0, 0);
+    double worstEdge = 0;
+    bool flat = true;
+    for (std::size_t i = 0; i < count; ++i) {
+      flat = flat && s.kmin[i] == 0 && s.kmax[i] == 0 && s.normal[i] == cubeFaceNormal(s.positions[i]);
+      worstEdge = std::max(worstEdge, std::abs(s.edgeDistance[i] - nearestSegment(s.positions[i], edges)));
+    }
+    CHECK(flat);
+    CHECK(worstEdge < 1e-15);
+  }
+
+  SECTION("rounded box: faces 0, fillets 1/rho around the edge, corners umbilic 1/rho") {
+    // Which part a sample is on: the number of coordinates beyond the inner
+    // box's half side a (1 face, 2 fillet, 3 corner).
+    const SampleOptions options = optionsFor(Shape::rounded_box, count);
+    const double a = innerHalfSide(options), rho = options.roundingRadius;
+    const SampledShape s = pcflow::sampleShape(options);
+    REQUIRE(s.edgeDistance.size() == count);
+    // Where a fillet meets a face: the inner box's edges pushed out by ρ
+    // along one of the two side normals.
+    auto borders = edgeSegments(a, rho, 0);
+    const auto others = edgeSegments(a, 0, rho);
+    borders.insert(borders.end(), others.begin(), others.end());
+    const auto close = [](double x, double y) { return std::abs(x - y) <= 1e-12 * (1 + std::abs(y)); };
+    std::array<std::size_t, 4> parts{};
+    bool ok = true;
+    double worstEdge = 0, worstDirection = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Vec3& p = s.positions[i];
+      int beyond = 0, alongAxis = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(p[k]) > a)
+          ++beyond;
+        else
+          alongAxis = k;
+      }
+      ++parts[beyond];
+      if (beyond == 1) {
+        ok = ok && s.kmin[i] == 0 && s.kmax[i] == 0;
+        worstEdge = std::max(worstEdge, std::abs(s.edgeDistance[i] - nearestSegment(p, borders)));
+      } else if (beyond == 2) {
+        ok = ok && close(s.kmin[i], 0) && close(s.kmax[i], 1 / rho) && s.edgeDistance[i] == 0;
+        worstDirection = std::max(worstDirection, s.dmin[i].cross(Vec3::Unit(alongAxis)).norm());
+      } else {
+        ok = ok && close(s.kmin[i], 1 / rho) && close(s.kmax[i], 1 / rho) && s.edgeDistance[i] == 0;
+      }
+    }
+    CHECK(parts[0] == 0);
+    CHECK(ok);
+    CHECK(worstEdge < 1e-15);
+    CHECK(worstDirection < 1e-12);
+  }
+
+  SECTION("the shapes without edges leave edgeDistance empty") {
+    CHECK(pcflow::sampleShape(optionsFor(Shape::sphere, 10)).edgeDistance.empty());
+    CHECK_FALSE(pcflow::hasEdges(Shape::goursat));
+  }
+}
+
 TEST_CASE("samples are uniform by area", "[shapes]") {
   // Each check: the fraction of N = 10^5 samples in a region against the
   // region's exact share of the area, within 5 binomial standard errors
@@ -452,6 +574,40 @@ TEST_CASE("samples are uniform by area", "[shapes]") {
     checkAreaFraction(s, xCap, [&](const Vec3& p) { return std::abs(p.x()) > 0.8 * axes.x(); });
   }
 
+  SECTION("cube: points within d of an edge hold 1 - (1 - d/h)^2 of each face") {
+    // The face [-h, h]^2 minus the square [-(h - d), h - d]^2: 0.4375 for
+    // d = h/4 (the share of the face's area; a sampler biased to the centre
+    // of the faces would be far off).
+    checkAreaFraction(pcflow::sampleShape(optionsFor(Shape::cube, kStatisticalCount)), 0.4375,
+                      [](const Vec3& p) {
+                        int axis = 0;
+                        for (int k = 1; k < 3; ++k)
+                          if (std::abs(p[k]) > std::abs(p[axis])) axis = k;
+                        return std::min(1 - std::abs(p[(axis + 1) % 3]), 1 - std::abs(p[(axis + 2) % 3])) < 0.25;
+                      });
+  }
+
+  SECTION("rounded box: faces, fillets and corners hold 24a^2, 12 pi a rho and 4 pi rho^2") {
+    const SampleOptions options = optionsFor(Shape::rounded_box, kStatisticalCount);
+    const double a = innerHalfSide(options), rho = options.roundingRadius;
+    const double faces = 24 * a * a, fillets = 12 * kPi * a * rho, corners = 4 * kPi * rho * rho;
+    const double total = faces + fillets + corners;
+    const SampledShape s = pcflow::sampleShape(options);
+    const auto beyond = [a](const Vec3& p) { return (p.cwiseAbs().array() > a).count(); };
+    checkAreaFraction(s, faces / total, [&](const Vec3& p) { return beyond(p) == 1; });
+    checkAreaFraction(s, corners / total, [&](const Vec3& p) { return beyond(p) == 3; });
+    // Uniform on the fillets by arc length: the angle around the edge,
+    // measured from the first side axis, is below 30° on a third of them
+    // (a sampler uniform along the chord would give 0.37).
+    checkAreaFraction(s, fillets / (3 * total), [&](const Vec3& p) {
+      if (beyond(p) != 2) return false;
+      int first = -1, second = -1;
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(p[k]) > a) (first < 0 ? first : second) = k;
+      return std::atan2(std::abs(p[second]) - a, std::abs(p[first]) - a) < kPi / 6;
+    });
+  }
+
   SECTION("plane: x < 1/2 holds 3/4") {
     checkAreaFraction(pcflow::sampleShape(optionsFor(Shape::plane, kStatisticalCount)), 0.75,
                       [](const Vec3& p) { return p.x() < 0.5; });
@@ -550,14 +706,15 @@ TEST_CASE("sampleShape reports progress for every sample", "[shapes]") {
 }
 
 TEST_CASE("shape names round-trip and unknown names list the valid ones", "[shapes]") {
-  REQUIRE(pcflow::shapeNames().size() == 11);
+  REQUIRE(pcflow::shapeNames().size() == 13);
   for (const std::string_view name : pcflow::shapeNames())
     CHECK(pcflow::shapeName(pcflow::parseShape(name)) == name);
   CHECK(pcflow::parseShape("wave2") == Shape::wave2);
   CHECK(pcflow::shapeName(Shape::sharp) == "sharp");
-  CHECK_THROWS_WITH(pcflow::parseShape("cube"),
-                    "unknown shape \"cube\"; valid shapes: sphere, torus, ellipsoid, plane, wave1, "
-                    "wave2, sharp, paraboloid, saddle, hyperboloid, goursat");
+  CHECK(pcflow::parseShape("rounded_box") == Shape::rounded_box);
+  CHECK_THROWS_WITH(pcflow::parseShape("box"),
+                    "unknown shape \"box\"; valid shapes: sphere, torus, ellipsoid, plane, wave1, "
+                    "wave2, sharp, paraboloid, saddle, hyperboloid, goursat, cube, rounded_box");
   CHECK_THROWS_AS(pcflow::parseShape("Sphere"), std::invalid_argument);
 }
 
@@ -575,6 +732,9 @@ TEST_CASE("out-of-range shape parameters are rejected", "[shapes]") {
   rejects({.shape = Shape::wave2, .waveAmplitude = std::nan("")});
   rejects({.shape = Shape::hyperboloid, .hyperboloidWaist = 1});
   rejects({.shape = Shape::hyperboloid, .hyperboloidWaist = 0});
+  rejects({.shape = Shape::cube, .boxSide = 0});
+  rejects({.shape = Shape::rounded_box, .roundingRadius = 0});
+  rejects({.shape = Shape::rounded_box, .boxSide = 2, .roundingRadius = 1});
   // Parameters of other shapes are not looked at.
   CHECK_NOTHROW(pcflow::sampleShape({.shape = Shape::sphere, .count = 10, .minorRadius = 5}));
   CHECK_THROWS_WITH(pcflow::sampleShape({.shape = Shape::torus, .majorRadius = 0.3}),
