@@ -1,6 +1,7 @@
 #include "pcflow/geometry/metrics.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -54,14 +55,15 @@ double unorientedAngleDegrees(const Vec3& a, const Vec3& b) {
 }
 
 ErrorSummary rmseAbsolute(std::span<const double> estimate, std::span<const double> truth,
-                          std::span<const std::uint8_t> undefinedMask) {
+                          std::span<const std::uint8_t> undefinedMask, std::span<const std::uint8_t> skipMask) {
   const std::size_t n = estimate.size();
   checkSize("rmseAbsolute", "the truth", truth.size(), n, false);
   checkSize("rmseAbsolute", "the undefined mask", undefinedMask.size(), n, true);
+  checkSize("rmseAbsolute", "the skip mask", skipMask.size(), n, true);
   ErrorSummary summary;
   Sum sumOfSquares;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(truth[i])) {
+    if (flagged(skipMask, i) || !std::isfinite(truth[i])) {
       ++summary.skipped;
     } else if (flagged(undefinedMask, i) || !std::isfinite(estimate[i])) {
       ++summary.undefined;
@@ -95,6 +97,52 @@ ErrorSummary rmsAngleDegrees(std::span<const Vec3> estimate, std::span<const Vec
     }
   }
   return finish(sumOfSquares, summary);
+}
+
+namespace {
+
+// Calls use(|value|) for each evaluated point of a distance column.
+template <class Use>
+ErrorSummary overMagnitudes(const char* metric, std::span<const double> values, std::span<const std::uint8_t> skipMask,
+                            const Use& use) {
+  checkSize(metric, "the skip mask", skipMask.size(), values.size(), true);
+  ErrorSummary summary;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (flagged(skipMask, i)) {
+      ++summary.skipped;
+    } else if (!std::isfinite(values[i])) {
+      ++summary.undefined;
+    } else {
+      use(std::abs(values[i]));
+      ++summary.evaluated;
+    }
+  }
+  return summary;
+}
+
+}  // namespace
+
+ErrorSummary rmsMagnitude(std::span<const double> values, std::span<const std::uint8_t> skipMask) {
+  Sum sumOfSquares;
+  const ErrorSummary summary =
+      overMagnitudes("rmsMagnitude", values, skipMask, [&](double value) { sumOfSquares.add(value * value); });
+  return finish(sumOfSquares, summary);
+}
+
+ErrorSummary maxMagnitude(std::span<const double> values, std::span<const std::uint8_t> skipMask) {
+  double largest = 0;
+  ErrorSummary summary =
+      overMagnitudes("maxMagnitude", values, skipMask, [&](double value) { largest = std::max(largest, value); });
+  summary.value = summary.evaluated ? largest : std::numeric_limits<double>::quiet_NaN();
+  return summary;
+}
+
+ErrorSummary countAbove(std::span<const double> values, double threshold, std::span<const std::uint8_t> skipMask) {
+  std::size_t count = 0;
+  ErrorSummary summary =
+      overMagnitudes("countAbove", values, skipMask, [&](double value) { count += value > threshold; });
+  summary.value = static_cast<double>(count);
+  return summary;
 }
 
 }  // namespace pcflow

@@ -22,12 +22,24 @@ struct ErrorSummary {
 
 // eq. 58: sqrt(sum_n (|estimate_n| - |truth_n|)^2 / evaluated), on absolute
 // values so that oriented and unoriented estimators compare fairly.
-// Undefined: undefinedMask[n] != 0 or a non-finite estimate. Skipped: a
-// non-finite truth. Masks are empty (no point flagged) or one byte per point;
-// std::invalid_argument when a size differs. Summed sequentially in point
-// order (compensated), so the value never depends on threads.
+// Undefined: undefinedMask[n] != 0 or a non-finite estimate. Skipped:
+// skipMask[n] != 0 or a non-finite truth. Masks are empty (no point flagged)
+// or one byte per point; std::invalid_argument when a size differs. Summed
+// sequentially in point order (compensated), so the value never depends on
+// threads.
 ErrorSummary rmseAbsolute(std::span<const double> estimate, std::span<const double> truth,
-                          std::span<const std::uint8_t> undefinedMask = {});
+                          std::span<const std::uint8_t> undefinedMask = {},
+                          std::span<const std::uint8_t> skipMask = {});
+
+// Summaries of one column of errors that are already distances (the
+// distance to the true surface, a displacement's length): over the points
+// with skipMask[n] == 0, a non-finite value is undefined, the others are
+// evaluated. The root mean square of |value|; the largest |value| (NaN when
+// none is evaluated); the number of |value| > threshold, as the value.
+ErrorSummary rmsMagnitude(std::span<const double> values, std::span<const std::uint8_t> skipMask = {});
+ErrorSummary maxMagnitude(std::span<const double> values, std::span<const std::uint8_t> skipMask = {});
+ErrorSummary countAbove(std::span<const double> values, double threshold,
+                        std::span<const std::uint8_t> skipMask = {});
 
 // Root mean square of the unoriented angle between estimate_n and truth_n, in
 // degrees in [0, 90] (§6.5), computed as atan2(|a x b|, |a . b|), which keeps

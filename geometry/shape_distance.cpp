@@ -522,12 +522,26 @@ double distanceToShape(const SampleOptions& options, const Vec3& point) {
   return std::abs(signedDistanceToShape(options, point));
 }
 
-std::vector<double> distancesToShape(const SampleOptions& options, Positions points, const ProgressFn& progress) {
+namespace {
+
+template <class Distance>
+std::vector<double> eachPoint(const SampleOptions& options, Positions points, const ProgressFn& progress,
+                              const Distance& distance) {
   validateShapeOptions(options);
   std::vector<double> distances(points.size());
-  parallelFor(
-      points.size(), [&](std::size_t i) { distances[i] = distanceToShape(options, points[i]); }, progress);
+  parallelFor(points.size(), [&](std::size_t i) { distances[i] = distance(options, points[i]); }, progress);
   return distances;
+}
+
+}  // namespace
+
+std::vector<double> distancesToShape(const SampleOptions& options, Positions points, const ProgressFn& progress) {
+  return eachPoint(options, points, progress, distanceToShape);
+}
+
+std::vector<double> signedDistancesToShape(const SampleOptions& options, Positions points,
+                                           const ProgressFn& progress) {
+  return eachPoint(options, points, progress, signedDistanceToShape);
 }
 
 }  // namespace pcflow

@@ -51,8 +51,10 @@ ShapeFoot closestPointOnShape(const SampleOptions& options, const Vec3& point);
 double distanceToShape(const SampleOptions& options, const Vec3& point);
 double signedDistanceToShape(const SampleOptions& options, const Vec3& point);
 
-// distanceToShape of every point, in parallel (deterministic: each point on
-// its own); progress counts points.
+// distanceToShape (signedDistanceToShape) of every point, in parallel
+// (deterministic: each point on its own); progress counts points.
 std::vector<double> distancesToShape(const SampleOptions& options, Positions points, const ProgressFn& progress = {});
+std::vector<double> signedDistancesToShape(const SampleOptions& options, Positions points,
+                                           const ProgressFn& progress = {});
 
 }  // namespace pcflow

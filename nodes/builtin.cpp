@@ -17,6 +17,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addOrientNormals(registry);
   nodes::addCurvatureEstimator(registry);
   nodes::addCompare(registry);
+  nodes::addSurfaceDistance(registry);
   nodes::addWritePoints(registry);
   nodes::addWriteTable(registry);
   nodes::addRender(registry);

@@ -17,6 +17,7 @@ void addPcaFrame(Registry& registry);
 void addCurvatureEstimator(Registry& registry);
 void addOrientNormals(Registry& registry);
 void addCompare(Registry& registry);
+void addSurfaceDistance(Registry& registry);
 void addWritePoints(Registry& registry);
 void addWriteTable(Registry& registry);
 void addRender(Registry& registry);

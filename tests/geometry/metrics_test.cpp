@@ -113,3 +113,25 @@ TEST_CASE("rmsAngleDegrees counts evaluated, undefined and skipped points", "[me
   CHECK_THROWS_AS(rmsAngleDegrees(estimate, truth, {}, std::vector<std::uint8_t>(2)),
                   std::invalid_argument);
 }
+
+TEST_CASE("distance summaries: RMS, max and count of magnitudes, skipped and undefined apart", "[metrics]") {
+  const double nan = std::nan("");
+  const std::vector<double> values = {3, -4, nan, 1, 10};
+  const std::vector<std::uint8_t> skip = {0, 0, 0, 0, 1};
+  const pcflow::ErrorSummary rms = pcflow::rmsMagnitude(values, skip);
+  CHECK(rms.value == Approx(std::sqrt(26.0 / 3)));
+  CHECK(rms.evaluated == 3);
+  CHECK(rms.undefined == 1);
+  CHECK(rms.skipped == 1);
+  CHECK(pcflow::maxMagnitude(values, skip).value == 4);
+  CHECK(pcflow::maxMagnitude(values).value == 10);
+  CHECK(std::isnan(pcflow::maxMagnitude(std::vector<double>{nan}).value));
+  CHECK(pcflow::countAbove(values, 2, skip).value == 2);
+  CHECK(pcflow::countAbove(values, 3).value == 2);  // strictly above: 4 and 10
+  CHECK_THROWS_AS(pcflow::rmsMagnitude(values, std::vector<std::uint8_t>{0}), std::invalid_argument);
+  // rmseAbsolute's skip mask leaves points out like a non-finite truth
+  const pcflow::ErrorSummary rmse =
+      pcflow::rmseAbsolute(std::vector<double>{1, 5}, std::vector<double>{1, 1}, {}, std::vector<std::uint8_t>{0, 1});
+  CHECK(rmse.value == 0);
+  CHECK(rmse.skipped == 1);
+}

@@ -174,3 +174,63 @@ TEST_CASE("Compare refuses mismatched clouds and missing columns, naming them", 
   CHECK_THAT(compareProduced(two.with(Column::scalars("h", {1, 2})), {.adds = {"h"}}, two).error(),
              Catch::Contains("no column to compare: the estimate's producer adds [h]"));
 }
+
+TEST_CASE("Compare: distance rows, near-edge rows and the points moved too far", "[nodes]") {
+  const PointCloud base(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}});
+  const PointCloud truth = base.with(Column::vectors("truth.normal", {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}}))
+                               .with(Column::scalars("truth.edge_distance", {0, 0.5, 2, std::nan("")}));
+  const double nan = std::nan("");
+  // normals 0°, 90°, 0°, 45° off; distances 3, -4 (signed), NaN (a NaN point), 1
+  const PointCloud estimate = base.with(Column::vectors("normal", {{0, 0, 1}, {1, 0, 0}, {0, 0, 2}, {1, 0, 1}}))
+                                  .with(Column::scalars("surface_distance", {3, -4, nan, 1}))
+                                  .with(Column::vectors("displacement", {{0, 0, 0.5}, {0, 0.2, 0}, {1, 1, 1}, {0, 0, 0}}));
+  const RunResult result =
+      compare(estimate, truth,
+              ", params: { columns: [normal], distance: surface_distance, near_edges: 1, moved_beyond: 0.3 }");
+  REQUIRE(result.ok());
+  const Table& table = result.output("c").as<Table>();
+  REQUIRE(table.rows().size() == 8);
+  const auto row = [&](std::size_t i) {
+    return std::get<std::string>(table.at(i, "column")) + " " + std::get<std::string>(table.at(i, "metric"));
+  };
+  CHECK(row(0) == "normal rms_angle_deg");
+  CHECK(table.number(0, "value") == Approx(std::sqrt((90.0 * 90 + 45.0 * 45) / 4)));
+  // near edges (edge distance < 1): points 0 and 1; a NaN edge distance is not near
+  CHECK(row(1) == "normal rms_angle_deg_near_edges");
+  CHECK(table.number(1, "value") == Approx(std::sqrt(90.0 * 90 / 2)));
+  CHECK(table.number(1, "evaluated") == 2);
+  CHECK(table.number(1, "skipped") == 2);
+  CHECK(row(2) == "surface_distance rms");
+  CHECK(table.number(2, "value") == Approx(std::sqrt((9.0 + 16 + 1) / 3)));
+  CHECK(table.number(2, "undefined") == 1);
+  CHECK(row(3) == "surface_distance rms_near_edges");
+  CHECK(table.number(3, "value") == Approx(std::sqrt((9.0 + 16) / 2)));
+  CHECK(row(4) == "surface_distance max");
+  CHECK(table.number(4, "value") == 4);
+  CHECK(row(5) == "surface_distance max_near_edges");
+  CHECK(table.number(5, "value") == 4);
+  CHECK(row(6) == "displacement moved_beyond");
+  CHECK(table.number(6, "value") == 2);  // |(0, 0, 0.5)| and |(1, 1, 1)| exceed 0.3
+  CHECK(table.number(6, "evaluated") == 4);
+  CHECK(row(7) == "displacement moved_beyond_near_edges");
+  CHECK(table.number(7, "value") == 1);
+
+  // a scalar displacement (a move along the normal) counts by its absolute value
+  const RunResult along = compare(base.with(Column::scalars("displacement", {-0.5, 0.1, 0.2, 0.4})), truth,
+                                  ", params: { moved_beyond: 0.3 }");
+  REQUIRE(along.ok());
+  CHECK(along.output("c").as<Table>().rows().size() == 1);
+  CHECK(along.output("c").as<Table>().number(0, "value") == 2);
+}
+
+TEST_CASE("Compare: the denoiser rows name what they miss", "[nodes]") {
+  const PointCloud base(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}});
+  const PointCloud truth = base.with(Column::vectors("truth.normal", {{0, 0, 1}, {0, 0, 1}}));
+  const PointCloud estimate = base.with(Column::vectors("normal", {{0, 0, 1}, {0, 0, 1}}));
+  CHECK_THAT(compare(estimate, truth, ", params: { distance: surface_distance }").error(),
+             Catch::Contains("no scalar column 'surface_distance' (add it with SurfaceDistance"));
+  CHECK_THAT(compare(estimate, truth, ", params: { near_edges: 2 spacing }").error(),
+             Catch::Contains("near_edges needs the scalar column `truth.edge_distance` in the truth"));
+  CHECK_THAT(compare(estimate, truth, ", params: { moved_beyond: 0.1 }").error(),
+             Catch::Contains("moved_beyond needs the column `displacement`"));
+}

@@ -4,6 +4,9 @@
 
 #include "pcflow/geometry/shapes.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/graph/registry.hpp"
+#include "pcflow/nodes/builtin.hpp"
+#include "pcflow/runtime/runtime.hpp"
 #include "support/run_pipeline.hpp"
 
 using namespace pcflow;
@@ -36,4 +39,31 @@ TEST_CASE("Sample writes positions and exact ground truth for each shape", "[nod
 TEST_CASE("Sample's sphere radius reaches the ground truth: H = 1/R", "[nodes]") {
   const auto result = test::runPipeline("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: sphere, radius: 2, n: 100 } }\n");
   for (double h : result.output("s").as<PointCloud>().scalars("truth.mean_curvature")) CHECK(h == Approx(0.5).epsilon(1e-12));
+}
+
+TEST_CASE("Sample's cube and rounded box add the edge distance, and the loader knows it", "[nodes]") {
+  for (const char* shape : {"cube", "rounded_box"}) {
+    INFO(shape);
+    const auto result = test::runPipeline(std::string("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: ") + shape +
+                                          ", side: 3, rounding_radius: 0.4, n: 500, seed: 4 } }\n");
+    const auto& cloud = result.output("s").as<PointCloud>();
+    const SampledShape expected =
+        sampleShape({.shape = parseShape(shape), .count = 500, .seed = 4, .boxSide = 3, .roundingRadius = 0.4});
+    CHECK(std::equal(expected.positions.begin(), expected.positions.end(), cloud.positions().begin()));
+    const auto edges = cloud.scalars("truth.edge_distance");
+    CHECK(std::equal(expected.edgeDistance.begin(), expected.edgeDistance.end(), edges.begin(), edges.end()));
+    CHECK(cloud.positions()[0].cwiseAbs().maxCoeff() == Approx(1.5));
+  }
+  // A node that needs truth.edge_distance is wired to the shapes that have it, checked before anything runs.
+  Registry registry;
+  registerBuiltinNodes(registry);
+  registry.add(NodeSpec("NeedsEdges", "test").input("points", typeOf<PointCloud>(), {.needs = {"truth.edge_distance"}}),
+               [](NodeContext&) {});
+  const auto load = [&](const char* shape) {
+    return loadPipelineText(std::string("pcflow: 1\nnodes:\n  s: { type: Sample, params: { shape: ") + shape +
+                                " } }\n  n: { type: NeedsEdges, in: { points: s } }\n",
+                            registry);
+  };
+  CHECK_NOTHROW(load("cube"));
+  CHECK_THROWS_WITH(load("torus"), Catch::Contains("needs column 'truth.edge_distance'"));
 }
