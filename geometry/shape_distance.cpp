@@ -457,7 +457,7 @@ Vec3 goursatLagrangeNewton(const Vec3& point, Vec3 x) {
     Eigen::Vector4d residual;
     residual.head<3>() = x - point + multiplier * gradient;
     residual[3] = shape_fields::goursatValue(x);
-    Eigen::Vector4d step = -jacobian.fullPivLu().solve(residual);
+    Eigen::Vector4d step = -jacobian.partialPivLu().solve(residual);
     if (!step.allFinite()) break;
     const double length = step.head<3>().norm();
     if (length > 0.25) step *= 0.25 / length;
@@ -472,7 +472,7 @@ ShapeFoot goursatFoot(const Vec3& point) {
   const GoursatTable& table = goursatTable();
   std::vector<Index> nearest;
   std::vector<double> sqDistances;
-  table.tree.knn(point, 8, nearest, sqDistances);
+  table.tree.knn(point, 4, nearest, sqDistances);
   std::vector<Vec3> starts;
   if (point.norm() > 0) starts.push_back(goursatRadialPoint(point));
   for (const Index index : nearest) starts.push_back(table.points[index]);

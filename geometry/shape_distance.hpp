@@ -21,8 +21,9 @@
 //   hyperboloid  the same on the meridian (a function of z alone, rotation
 //                symmetry), z in [-z_max, z_max];
 //   goursat      Newton on the Lagrange system x - p + λ∇F = 0, F = 0 from
-//                the nearest points of a fixed table of surface points and
-//                from the radial projection; the nearest converged foot.
+//                the 4 nearest points of a fixed table of surface points
+//                (spacing ~0.08) and from the radial projection; the
+//                nearest foot that converged onto the surface.
 //
 // Conventions: the signed distance is negative inside the closed shapes
 // (sphere, torus, ellipsoid, goursat, cube, rounded_box); for the open ones
