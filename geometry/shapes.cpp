@@ -21,9 +21,10 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-constexpr std::array<std::string_view, 13> kShapeNames = {
-    "sphere", "torus",  "ellipsoid",  "plane",       "wave1",   "wave2", "sharp",
-    "paraboloid", "saddle", "hyperboloid", "goursat", "cube", "rounded_box"};
+constexpr std::array<std::string_view, 13> kShapeNames = {"sphere", "torus",      "ellipsoid", "plane",
+                                                          "wave1",  "wave2",      "sharp",     "paraboloid",
+                                                          "saddle", "hyperboloid", "goursat",  "cube",
+                                                          "rounded_box"};
 
 // A sample and the first two derivatives of its implicit function there;
 // edgeDistance for the shapes with edges.
@@ -182,7 +183,8 @@ SurfacePoint sampleBox(const SampleOptions& options, Random& rng) {
     const int axis = edge / 4, first = (axis + 1) % 3, second = (axis + 2) % 3;
     const double firstSign = edge & 1 ? -1.0 : 1.0, secondSign = edge & 2 ? -1.0 : 1.0;
     const double alongEdge = rng.uniform(-a, a), angle = rng.uniform(0, 0.5 * std::numbers::pi);
-    const Vec3 normal = firstSign * std::cos(angle) * Vec3::Unit(first) + secondSign * std::sin(angle) * Vec3::Unit(second);
+    const Vec3 normal =
+        firstSign * std::cos(angle) * Vec3::Unit(first) + secondSign * std::sin(angle) * Vec3::Unit(second);
     Vec3 centre = Vec3::Zero();
     centre[axis] = alongEdge;
     centre[first] = firstSign * a;

@@ -1,5 +1,6 @@
 #include "pcflow/nodes/shape_params.hpp"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,10 @@ SampleOptions shapeOptions(const NodeContext& context, Shape shape) {
   options.semiAxes = Vec3(axes[0], axes[1], axes[2]);
   options.boxSide = context.real("side");
   options.roundingRadius = context.real("rounding_radius");
+  if (shape == Shape::rounded_box && !(options.roundingRadius < 0.5 * options.boxSide))
+    throw std::invalid_argument("rounding_radius (" + std::to_string(options.roundingRadius) +
+                                ") must be below side / 2 (" + std::to_string(0.5 * options.boxSide) +
+                                ") for the rounded box to keep flat faces");
   return options;
 }
 

@@ -15,7 +15,9 @@ Param shapeParam();
 // side, rounding_radius (defaults from SampleOptions).
 NodeSpec& addShapeParams(NodeSpec& spec);
 
-// SampleOptions for `shape` with the shape parameters of `context`.
+// SampleOptions for `shape` with the shape parameters of `context`;
+// std::invalid_argument, in the parameters' names, for a rounding_radius of
+// at least side / 2.
 SampleOptions shapeOptions(const NodeContext& context, Shape shape);
 
 }  // namespace pcflow::nodes

@@ -104,7 +104,7 @@ TEST_CASE("SurfaceDistance needs the surface named exactly once", "[nodes]") {
   CHECK_THAT(test::runError(sample + mesh + "  d: { type: SurfaceDistance, in: { points: s, mesh: mesh }, params: { signed: true } }\n"),
              Catch::Contains("`signed` needs a `shape`"));
   CHECK_THAT(test::runError(sample + "  d: { type: SurfaceDistance, in: { points: s }, params: { shape: rounded_box, rounding_radius: 1 } }\n"),
-             Catch::Contains("roundingRadius < boxSide / 2"));
+             Catch::Contains("rounding_radius (1.000000) must be below side / 2 (1.000000)"));
 }
 
 TEST_CASE("Scoring noise with SurfaceDistance and Compare: RMS distance = sigma on a cube's faces", "[nodes]") {
