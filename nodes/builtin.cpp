@@ -16,6 +16,8 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addPcaFrame(registry);
   nodes::addOrientNormals(registry);
   nodes::addCurvatureEstimator(registry);
+  nodes::addRobustNormal(registry);
+  nodes::addRobustDenoise(registry);
   nodes::addCompare(registry);
   nodes::addWritePoints(registry);
   nodes::addWriteTable(registry);

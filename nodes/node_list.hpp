@@ -15,6 +15,8 @@ void addKnn(Registry& registry);
 void addRadiusGraph(Registry& registry);
 void addPcaFrame(Registry& registry);
 void addCurvatureEstimator(Registry& registry);
+void addRobustNormal(Registry& registry);
+void addRobustDenoise(Registry& registry);
 void addOrientNormals(Registry& registry);
 void addCompare(Registry& registry);
 void addWritePoints(Registry& registry);

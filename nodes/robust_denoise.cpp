@@ -1,0 +1,91 @@
+// RobustDenoise: the robust smoothing operator Q(r) = r + t n of Mederos,
+// Velho and de Figueiredo (2003, Algorithm 3.1), or its first step,
+// Fleishman et al.'s bilateral filter.
+#include <numeric>
+
+#include "pcflow/geometry/smoothing/robust_denoise.hpp"
+#include "pcflow/graph/neighbors.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/fit_columns.hpp"
+#include "pcflow/nodes/lengths.hpp"
+#include "pcflow/nodes/neighbor_check.hpp"
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow::nodes {
+
+static NodeSpec robustDenoiseSpec() {
+  return NodeSpec("RobustDenoise", "Feature-preserving denoising: each point moves along a robust normal to the "
+                                   "plane most of its neighbors fit (Mederos et al. 2003, Algorithm 3.1)")
+      .category("smoothing")
+      .version(1)
+      .input("points", typeOf<PointCloud>())
+      .input("neighbors", typeOf<Neighbors>(),
+             {.doc = "built on `points`; the paper's: RadiusGraph with `mode: grown`, `k_seed: 8`, radius sigma_w"})
+      .output("points", typeOf<PointCloud>(),
+              {.adds = {"origin", "displacement", "normal", "normal_status"},
+               .status = {{.column = "normal_status", .of = {"normal"}}},
+               .doc = "the moved points; `origin`: the input's `origin` if it has one, else each point's index; "
+                      "`displacement`: the signed move along `normal` (unoriented, zero where undefined); status "
+                      "0 stable / 1 unstable / 2 undefined (left where it was)"})
+      .param(Param::choice("method", {"mederos", "fleishman"}).def("mederos").doc(
+          "mederos: alternate the normal (Newton on the sphere) and the offset t (the fixed point of eq. 7) until "
+          "t settles; fleishman: the robust normal, then one step of eq. 7 from t = 0, which is Fleishman et "
+          "al.'s bilateral filter"))
+      .param(Param::length("sigma_g").def("1 spacing").above(0).doc(
+          "σ_g of the Gaussian error norm: neighbors a few σ_g off the plane count as outliers, so smaller keeps "
+          "finer features (the paper: h; 0.12 h for the sharp edges of CAD models)"))
+      .param(Param::length("sigma_w").def("2 spacing").above(0).doc(
+          "σ_w of the Gaussian spatial weight (the paper: 2 h), and the radius of the neighborhoods later passes "
+          "grow"))
+      .param(Param::length("tolerance").def("0.001 spacing").above(0).doc(
+          "mederos: stop once t moves by less than this, in Algorithm 3.1 and in each eq. 7 iteration"))
+      .param(Param::integer("max_iterations").def(20).min(1).max(1000).doc(
+          "mederos: alternations at most, and eq. 7 steps at most within each"))
+      .param(Param::integer("passes").def(1).min(1).max(100).doc(
+          "run the whole filter this many times; passes after the first grow fresh neighborhoods on the moved "
+          "points (radius sigma_w, steps to `k_seed` nearest neighbors)"))
+      .param(Param::integer("k_seed").def(8).min(1).max(1000).doc(
+          "passes after the first: the nearest neighbors each growing step may go to (the paper: 8)"))
+      .doc("(n, t) minimises Σ g(n·(q − r) − t) w(|q − r|) over the neighbors q of each point r, with "
+           "g(x) = σ_g² (1 − exp(−x² / (2 σ_g²))) and w(d) = exp(−d² / (2 σ_w²)), and r moves to r + t n. Every "
+           "point is computed from the positions its pass started with, so the result does not depend on the "
+           "order of the points or the thread count. Points with fewer than 3 neighbors, or collinear ones, "
+           "stay where they are, with a warning that counts them.");
+}
+
+static void runRobustDenoise(NodeContext& context) {
+  const PointCloud& cloud = context.in<PointCloud>("points");
+  const Neighbors& neighbors = neighborsOf(context, cloud);
+  const RobustDenoiseOptions options{.method = parseDenoiseMethod(context.text("method")),
+                                     .sigmaG = resolveLength(context, "sigma_g", cloud),
+                                     .sigmaW = resolveLength(context, "sigma_w", cloud),
+                                     .tolerance = resolveLength(context, "tolerance", cloud),
+                                     .maxIterations = static_cast<int>(context.integer("max_iterations")),
+                                     .passes = static_cast<int>(context.integer("passes")),
+                                     .kSeed = context.count("k_seed")};
+  // every pass counts its points, and each rebuild of the neighborhoods too
+  const std::size_t work = cloud.size() * static_cast<std::size_t>(2 * options.passes - 1);
+  RobustDenoised result = robustDenoise(cloud.positions(), neighbors, options, context.progress(work));
+  for (std::size_t pass = 0; pass + 1 < result.unmoved.size(); ++pass)
+    if (result.unmoved[pass])
+      context.warn(std::to_string(result.unmoved[pass]) + " of " + std::to_string(cloud.size()) +
+                   " points had too few or collinear neighbors in pass " + std::to_string(pass + 1) +
+                   " and stayed where they were in it");
+  Column status = fitStatusColumn(context, "normal_status", result.status, "normals",
+                                  "too few or collinear neighbors: those points stayed where they were, their "
+                                  "normal is zero");
+  PointCloud moved = cloud.withPositions(std::move(result.position))
+                         .with(Column::scalars("displacement", std::move(result.displacement)))
+                         .with(Column::vectors("normal", std::move(result.normal)))
+                         .with(std::move(status));
+  if (!cloud.has("origin")) {
+    std::vector<std::int32_t> origin(cloud.size());
+    std::iota(origin.begin(), origin.end(), 0);
+    moved = moved.with(Column::typed("origin", 1, std::move(origin)));
+  }
+  context.set("points", std::move(moved));
+}
+
+void addRobustDenoise(Registry& registry) { registry.add(robustDenoiseSpec(), runRobustDenoise); }
+
+}  // namespace pcflow::nodes
