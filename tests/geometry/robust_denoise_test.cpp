@@ -207,7 +207,7 @@ TEST_CASE("robust denoise: fleishman is Fleishman et al.'s bilateral filter, wri
   const double sigmaG = 0.08, sigmaW = 0.2;
   const NeighborLists lists = grownAll(cube.points, {.radius = sigmaW});
   const RobustDenoised result = robustDenoise(
-      cube.points, lists, {.method = DenoiseMethod::fleishman, .sigmaG = sigmaG, .sigmaW = sigmaW, .tolerance = 1});
+      cube.points, lists, {.method = DenoiseMethod::fleishman, .sigmaG = sigmaG, .sigmaW = sigmaW, .tolerance = 1e-12});
   const RobustNormals normals = robustNormals(cube.points, lists, {.sigmaG = sigmaG, .sigmaW = sigmaW});
   for (std::size_t i = 0; i < cube.points.size(); ++i) {
     const Vec3& p = cube.points[i];
