@@ -103,6 +103,23 @@ FitStatus RobustNeighborhood::robustNormal(const RobustNormalOptions& options, V
   return offsets_.size() < stableNeighbors ? FitStatus::unstable : FitStatus::stable;
 }
 
+double RobustNeighborhood::derivatives(const Vec3& n, double t, Vec3& gradient, Mat3& hessian) const {
+  // g(e) = sigma_g^2 (1 - Psi_g(e)), g'(e) = e Psi_g(e), g''(e) = Psi_g(e) (1 - e^2 / sigma_g^2)
+  double value = 0;
+  gradient.setZero();
+  hessian.setZero();
+  for (std::size_t j = 0; j < offsets_.size(); ++j) {
+    const Vec3& d = offsets_[j];
+    const double e = n.dot(d) - t;
+    const double psi = psiG(e);
+    const double c = weights_[j] * psi;
+    value += weights_[j] - c;
+    gradient += (c * e) * d;
+    hessian.noalias() += (c * (1 - 2 * e * e * halfInvSqSigmaG_)) * (d * d.transpose());
+  }
+  return sigmaG_ * sigmaG_ * value;
+}
+
 Vec3 RobustNeighborhood::newtonNormal(Vec3 n, double t, int maxIterations, double angleTolerance) const {
   // The scale of f's curvature, sum w |d|^2, sets the damping's floor and
   // first increase; sum w sigma_g^2 bounds f, and so its rounding.
@@ -116,19 +133,10 @@ Vec3 RobustNeighborhood::newtonNormal(Vec3 n, double t, int maxIterations, doubl
   const double rounding = 64 * std::numeric_limits<double>::epsilon() * weightSum * sigmaG_ * sigmaG_;
   constexpr int maxRejections = 20;
   double damping = 0;
-  double value = objective(n, t);
+  Vec3 gradient, candidateGradient;
+  Mat3 hessian, candidateHessian;
+  double value = derivatives(n, t, gradient, hessian);
   for (int step = 0; step < maxIterations; ++step) {
-    // Euclidean gradient and Hessian of f(., t): g'(e) = e Psi_g(e),
-    // g''(e) = Psi_g(e) (1 - e^2 / sigma_g^2).
-    Vec3 gradient = Vec3::Zero();
-    Mat3 hessian = Mat3::Zero();
-    for (std::size_t j = 0; j < offsets_.size(); ++j) {
-      const Vec3& d = offsets_[j];
-      const double e = n.dot(d) - t;
-      const double c = weights_[j] * psiG(e);
-      gradient += (c * e) * d;
-      hessian.noalias() += (c * (1 - 2 * e * e * halfInvSqSigmaG_)) * (d * d.transpose());
-    }
     // §4.2: on T_n S^2 the gradient is (I - n n^T) grad f and the Hessian
     // H_f - lambda I, lambda = n . grad f; in the basis (u, v) the system of
     // Algorithm 4.1 step i) is 2x2, so n's own direction, which makes the
@@ -154,13 +162,16 @@ Vec3 RobustNeighborhood::newtonNormal(Vec3 n, double t, int maxIterations, doubl
       if (!std::isfinite(angle)) return n;
       // Algorithm 4.1 step ii): the geodesic exp_n(tangent)
       const Vec3 candidate = (std::cos(angle) * n + std::sin(angle) / angle * tangent).normalized();
-      const double candidateValue = objective(candidate, t);
+      // a step this short changes f by less than its rounding: the last one
+      if (angle < angleTolerance) return candidate;
+      const double candidateValue = derivatives(candidate, t, candidateGradient, candidateHessian);
       if (candidateValue <= value + rounding) {
         accepted = true;
         n = candidate;
         value = std::min(value, candidateValue);
+        gradient = candidateGradient;
+        hessian = candidateHessian;
         damping *= 0.25;
-        if (angle < angleTolerance) return n;
       } else {
         damping = std::max(4 * damping, 1e-3 * curvatureScale);
       }

@@ -112,6 +112,10 @@ class RobustNeighborhood {
  private:
   // Psi_g(x) = exp(-x^2 / (2 sigma_g^2)).
   double psiG(double x) const;
+  // f(n, t) with its Euclidean gradient and Hessian in n, from one
+  // exponential a neighbor (f through 1 - Psi_g: exact to rounding of the
+  // sum, which is all Newton's comparisons resolve).
+  double derivatives(const Vec3& n, double t, Vec3& gradient, Mat3& hessian) const;
 
   Vec3 r_ = Vec3::Zero();
   double sigmaG_ = 1;
