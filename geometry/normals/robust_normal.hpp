@@ -95,8 +95,9 @@ class RobustNeighborhood {
 
   // Newton's method on S^2 for n -> f(n, t) from n (Algorithm 4.1), damped
   // (Levenberg-Marquardt on the tangent-plane system, docs/design-notes.md)
-  // so that every accepted step lowers f. At most maxIterations steps; ends
-  // at a step shorter than angleTolerance radians.
+  // so that no step raises f by more than its rounding. At most
+  // maxIterations steps; ends at a step shorter than angleTolerance radians,
+  // or where no damping finds a descent.
   Vec3 newtonNormal(Vec3 n, double t, int maxIterations, double angleTolerance) const;
 
   // One step of the fixed point iteration (7) for t with n fixed:

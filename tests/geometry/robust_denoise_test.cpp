@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -300,6 +301,18 @@ TEST_CASE("robust denoise: empty neighborhoods are counted and left where they a
     CHECK(result.status[i] == FitStatus::undefined);
   }
   CHECK(result.position[6] != plane.points[6]);
+}
+
+TEST_CASE("robust denoise: progress counts every pass and rebuild, and a throwing listener cancels", "[robust_denoise]") {
+  const auto cube = test::noisyCube(500, 1, 0.01, 22);
+  const NeighborLists lists = grownAll(cube.points, {.radius = 0.2});
+  const RobustDenoiseOptions options{.sigmaG = 0.05, .sigmaW = 0.2, .tolerance = 1e-5, .passes = 3};
+  std::atomic<std::size_t> done{0};
+  robustDenoise(cube.points, lists, options, [&](std::size_t items) { done += items; });
+  // 3 passes and 2 rebuilds of 3000 points each
+  CHECK(done == 5 * cube.points.size());
+  struct Stop {};
+  CHECK_THROWS_AS(robustDenoise(cube.points, lists, options, [](std::size_t) { throw Stop{}; }), Stop);
 }
 
 TEST_CASE("robust denoise: bad input gets a clear error", "[robust_denoise]") {
