@@ -1,0 +1,343 @@
+#include "pcflow/geometry/smoothing/mls_projection.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pcflow/geometry/fits/height_field_fit.hpp"
+#include "pcflow/geometry/fits/plane_fit.hpp"
+#include "pcflow/geometry/parallel.hpp"
+
+namespace pcflow {
+namespace {
+
+// Everything below works on the offsets a_i = (p_i - r) / h, in which
+// theta(d) = exp(-|a|^2) and t is in units of h: the energy and its
+// derivatives are then of order 1 whatever the cloud's units.
+
+// Right-handed orthonormal frame (e_x, e_y, n) around a unit n, continuous
+// away from n_z = 0 (Duff et al. 2017, "Building an orthonormal basis,
+// revisited").
+TangentFrame frameAround(const Vec3& n) {
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
+  const Vec3 tangent(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+  const Vec3 bitangent(b, sign + n.y() * n.y() * a, -n.y());
+  return {tangent, bitangent, n};
+}
+
+// The PCA start of step 1: at t = 0, E(n, 0) = n^T (sum theta_i a_i a_i^T) n,
+// minimised over unit n by the smallest eigenvector (the notes' "t = 0,
+// solve for the initial n"; Alexa et al. 2003, §3.1). Covariance about r,
+// not about the centroid: that is E at t = 0. computeDirect (closed form):
+// its small eigenvector is only good to a few digits when the neighborhood
+// is flat, which the Newton steps then refine to rounding.
+struct PcaStart {
+  Vec3 normal = Vec3::Zero();
+  bool defined = false;
+};
+
+PcaStart pcaStart(std::span<const Vec3> offsets) {
+  Mat3 moments = Mat3::Zero();
+  for (const Vec3& a : offsets) {
+    const double theta = std::exp(-a.squaredNorm());
+    moments.selfadjointView<Eigen::Lower>().rankUpdate(a, theta);
+  }
+  moments = moments.selfadjointView<Eigen::Lower>();
+  if (!moments.allFinite()) return {};
+  Eigen::SelfAdjointEigenSolver<Mat3> solver;
+  solver.computeDirect(moments);
+  const Vec3 lambda = solver.eigenvalues();
+  // on a line (or a point) every normal of the line fits: no plane
+  if (!(lambda[1] > PlaneFit::degenerateSpread * lambda[2])) return {};
+  const Vec3 normal = solver.eigenvectors().col(0).normalized();
+  if (!normal.allFinite()) return {};
+  return {normal, true};
+}
+
+// E, its gradient and Hessian in the coordinates (u_x, u_y, t) at u = 0,
+// where n(u) = exp_n(u_x e_x + u_y e_y) turns n on S^2; to second order
+// n(u) = n + u_x e_x + u_y e_y - |u|^2 n / 2.
+struct PlaneTerms {
+  double energy = 0;
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+};
+
+PlaneTerms planeTerms(std::span<const Vec3> offsets, const TangentFrame& frame, double t) {
+  // Each term is F(d, t) = e^2 w with d = n.a, e = d - t and
+  // w = exp(phi), phi = -|a - t n|^2 = -(|a|^2 - 2 t d + t^2):
+  // phi_d = 2t, phi_t = 2e, phi_dd = 0, phi_dt = 2, phi_tt = -2, so
+  //   F_d  = 2 w e (1 + e t)            F_t  = 2 w e (e^2 - 1)
+  //   F_dd = w (2 + 8 e t + 4 t^2 e^2)  F_dt = w (6 e^2 + 4 t e^3 - 4 e t - 2)
+  //   F_tt = w (4 e^4 - 10 e^2 + 2),
+  // and with d(u) = d + u.b - |u|^2 d / 2, b = (e_x.a, e_y.a):
+  //   dF/du = F_d b, d2F/du2 = F_dd b b^T - F_d d I, d2F/du dt = F_dt b.
+  PlaneTerms terms;
+  double huu = 0, huv = 0, hvv = 0, hut = 0, hvt = 0, htt = 0, gu = 0, gv = 0, gt = 0, curvature = 0;
+  for (const Vec3& a : offsets) {
+    const double d = frame.normal.dot(a);
+    const double bu = frame.tangent.dot(a);
+    const double bv = frame.bitangent.dot(a);
+    const double e = d - t;
+    const double w = std::exp(-(a - t * frame.normal).squaredNorm());
+    const double we = w * e;
+    const double fd = 2 * we * (1 + e * t);
+    const double fdd = w * (2 + 4 * e * t * (2 + e * t));
+    const double fdt = w * (6 * e * e + 4 * t * e * e * e - 4 * e * t - 2);
+    terms.energy += we * e;
+    gu += fd * bu;
+    gv += fd * bv;
+    gt += 2 * we * (e * e - 1);
+    huu += fdd * bu * bu;
+    huv += fdd * bu * bv;
+    hvv += fdd * bv * bv;
+    curvature += fd * d;
+    hut += fdt * bu;
+    hvt += fdt * bv;
+    htt += w * (4 * e * e * e * e - 10 * e * e + 2);
+  }
+  terms.gradient << gu, gv, gt;
+  terms.hessian << huu - curvature, huv, hut,  //
+      huv, hvv - curvature, hvt,               //
+      hut, hvt, htt;
+  return terms;
+}
+
+// n turned by the tangent vector u_x e_x + u_y e_y (the exponential map).
+Vec3 turned(const TangentFrame& frame, double ux, double uy) {
+  const double angle = std::hypot(ux, uy);
+  if (angle == 0) return frame.normal;
+  const Vec3 direction = (ux * frame.tangent + uy * frame.bitangent) / angle;
+  return (std::cos(angle) * frame.normal + std::sin(angle) * direction).normalized();
+}
+
+// Damping of a Newton step whose Hessian is not positive definite or which
+// does not lower E: H + mu I, mu from 1e-6 of H's scale, times 10 each try.
+constexpr int maxDampings = 12;
+constexpr double firstDamping = 1e-6;
+// A step is kept when it lowers E, or raises it by no more than the sum's
+// rounding: near the minimum a step of 1e-8 changes E by 1e-16 of itself,
+// below what a sum of a few dozen terms resolves, and the step is still
+// worth taking (Newton's next one is then 1e-16).
+constexpr double energyRounding = 1e-13;
+
+// Step 1 on scaled offsets: Newton's method with Levenberg-Marquardt
+// damping, every step kept inside |t| < 1 (= h), the basin of the local
+// minimum near r (on a plane E(t) ~ t^2 exp(-t^2) grows up to |t| = h and
+// falls beyond it).
+MlsReferencePlane referencePlane(std::span<const Vec3> offsets, const MlsProjectionOptions& options) {
+  MlsReferencePlane plane;
+  if (offsets.size() < PlaneFit::minNeighbors) return plane;
+  const PcaStart start = pcaStart(offsets);
+  if (!start.defined) return plane;
+  TangentFrame frame = frameAround(start.normal);
+  double t = 0;
+  PlaneTerms terms = options.maxIterations > 0 ? planeTerms(offsets, frame, t) : PlaneTerms{};
+  while (plane.iterations < options.maxIterations) {
+    const double scale = std::max(terms.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+    bool stepped = false;
+    double mu = 0;
+    for (int damping = 0; damping <= maxDampings && !stepped; ++damping) {
+      const Eigen::LLT<Eigen::Matrix3d> solver(terms.hessian + mu * Eigen::Matrix3d::Identity());
+      mu = mu == 0 ? firstDamping * scale : 10 * mu;
+      if (solver.info() != Eigen::Success) continue;
+      const Eigen::Vector3d step = -solver.solve(terms.gradient);
+      if (!step.allFinite()) continue;
+      // converged: an undamped step this small moves the plane by rounding only
+      if (damping == 0 && step.head<2>().norm() < options.tolerance && std::abs(step[2]) < options.tolerance) {
+        plane.converged = true;
+        break;
+      }
+      const double trialOffset = t + step[2];
+      if (!(std::abs(trialOffset) < 1)) continue;
+      const TangentFrame trialFrame = frameAround(turned(frame, step[0], step[1]));
+      const PlaneTerms trial = planeTerms(offsets, trialFrame, trialOffset);
+      if (!(trial.energy <= terms.energy * (1 + energyRounding))) continue;
+      frame = trialFrame;
+      t = trialOffset;
+      terms = trial;
+      stepped = true;
+    }
+    if (!stepped) break;
+    ++plane.iterations;
+  }
+  // maxIterations = 0 keeps the start, which is what was asked for
+  plane.converged = plane.converged || options.maxIterations == 0;
+  plane.normal = frame.normal;
+  plane.offset = t;
+  plane.status = plane.converged ? (offsets.size() < PlaneFit::stableNeighbors ? FitStatus::unstable : FitStatus::stable)
+                                 : FitStatus::unstable;
+  return plane;
+}
+
+FitStatus worse(FitStatus a, FitStatus b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+
+// Steps 1 and 2 on scaled offsets; h turns the results back into lengths.
+MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& query, double h,
+                                  const MlsProjectionOptions& options) {
+  MlsPointProjection result;
+  result.position = query;
+  if (!(h > 0)) return result;
+  MlsReferencePlane plane = referencePlane(offsets, options);
+  if (plane.status == FitStatus::undefined) {
+    result.plane = plane;
+    return result;
+  }
+  // Step 2: g over the frame centred at q = t n (scaled), weights theta(|p_i - q|).
+  const TangentFrame frame = frameAround(plane.normal);
+  const Vec3 q = plane.offset * plane.normal;
+  HeightFieldFit fit;
+  fit.init(q, frame, {.degree = options.degree, .scale = 1});
+  for (const Vec3& a : offsets) fit.add(a, std::exp(-(a - q).squaredNorm()));
+  const FitStatus heightStatus = fit.finalize();
+  // q + g(0, 0) n - r, in lengths: a move along n
+  const double move = h * (plane.offset + fit.height());
+  plane.offset *= h;
+  result.plane = plane;
+  if (heightStatus == FitStatus::undefined) return result;
+  const Eigen::Vector2d slope = fit.gradient();
+  // the graph's normal at (0, 0), as heightFieldDifferential takes it
+  const Vec3 normal = (frame.normal - slope.x() * frame.tangent - slope.y() * frame.bitangent).normalized();
+  const Vec3 position = query + move * plane.normal;
+  if (!position.allFinite() || !normal.allFinite()) return result;
+  result.position = position;
+  result.displacement = move;
+  result.normal = normal;
+  result.status = worse(plane.status, heightStatus);
+  return result;
+}
+
+void checkOptions(const MlsProjectionOptions& options) {
+  if (!(options.radius >= 0) || !std::isfinite(options.radius))
+    throw std::invalid_argument("MLS projection: the radius must be 0 (each neighborhood's farthest neighbor) or a "
+                                "positive finite length, got " + std::to_string(options.radius));
+  if (options.degree != 1 && options.degree != 2)
+    throw std::invalid_argument("MLS projection: the degree must be 1 or 2, got " + std::to_string(options.degree));
+  if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
+    throw std::invalid_argument("MLS projection: the tolerance must be a positive finite number, got " +
+                                std::to_string(options.tolerance));
+  if (options.maxIterations < 0)
+    throw std::invalid_argument("MLS projection: the iteration limit must be >= 0, got " +
+                                std::to_string(options.maxIterations));
+}
+
+void checkCloud(Positions points, const NeighborLists& neighbors, std::span<const Vec3> orientation) {
+  const std::size_t n = points.size();
+  if (n < 3)
+    throw std::invalid_argument("MLS projection: the cloud has " + std::to_string(n) +
+                                " points; a surface needs at least 3");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!points[i].allFinite())
+      throw std::invalid_argument("MLS projection: point " + std::to_string(i) + " is not finite");
+  if (neighbors.size() != n)
+    throw std::invalid_argument("MLS projection: the neighbor lists are for " + std::to_string(neighbors.size()) +
+                                " points, the cloud has " + std::to_string(n));
+  if (neighbors.offsets.front() != 0 || neighbors.offsets.back() != neighbors.indices.size() ||
+      !std::is_sorted(neighbors.offsets.begin(), neighbors.offsets.end()))
+    throw std::invalid_argument("MLS projection: malformed neighbor lists (offsets)");
+  const auto bad = std::find_if(neighbors.indices.begin(), neighbors.indices.end(), [n](Index j) { return j >= n; });
+  if (bad != neighbors.indices.end())
+    throw std::invalid_argument("MLS projection: neighbor index " + std::to_string(*bad) +
+                                " is out of range for a cloud of " + std::to_string(n) + " points");
+  if (!orientation.empty() && orientation.size() != n)
+    throw std::invalid_argument("MLS projection: " + std::to_string(orientation.size()) +
+                                " orientation normals for a cloud of " + std::to_string(n) + " points");
+}
+
+// The kernel width for a neighborhood of offsets p_i - r (unscaled).
+double kernelWidth(std::span<const Vec3> offsets, const MlsProjectionOptions& options) {
+  if (options.radius > 0) return options.radius;
+  double farthest = 0;
+  for (const Vec3& a : offsets) farthest = std::max(farthest, a.squaredNorm());
+  return std::sqrt(farthest);
+}
+
+// Scales the offsets in place by 1 / h and projects.
+MlsPointProjection projectNeighborhood(std::vector<Vec3>& offsets, const Vec3& query,
+                                       const MlsProjectionOptions& options) {
+  const double h = kernelWidth(offsets, options);
+  if (!(h > 0) || !std::isfinite(h)) {
+    MlsPointProjection unmoved;
+    unmoved.position = query;
+    return unmoved;
+  }
+  for (Vec3& a : offsets) a /= h;
+  return projectOffsets(offsets, query, h, options);
+}
+
+}  // namespace
+
+double mlsPlaneEnergy(std::span<const Vec3> neighbors, const Vec3& query, const Vec3& normal, double offset,
+                      double h) {
+  double energy = 0;
+  for (const Vec3& p : neighbors) {
+    const Vec3 fromPlanePoint = p - query - offset * normal;
+    const double distance = normal.dot(fromPlanePoint);
+    energy += distance * distance * std::exp(-fromPlanePoint.squaredNorm() / (h * h));
+  }
+  return energy;
+}
+
+MlsReferencePlane mlsReferencePlane(std::span<const Vec3> neighbors, const Vec3& query, double h,
+                                    const MlsProjectionOptions& options) {
+  checkOptions(options);
+  if (!(h > 0) || !std::isfinite(h))
+    throw std::invalid_argument("MLS reference plane: the kernel width must be a positive finite length, got " +
+                                std::to_string(h));
+  std::vector<Vec3> offsets;
+  offsets.reserve(neighbors.size());
+  for (const Vec3& p : neighbors) offsets.push_back((p - query) / h);
+  MlsReferencePlane plane = referencePlane(offsets, options);
+  plane.offset *= h;
+  return plane;
+}
+
+MlsPointProjection mlsProjectPoint(std::span<const Vec3> neighbors, const Vec3& query,
+                                   const MlsProjectionOptions& options) {
+  checkOptions(options);
+  std::vector<Vec3> offsets;
+  offsets.reserve(neighbors.size());
+  for (const Vec3& p : neighbors) offsets.push_back(p - query);
+  return projectNeighborhood(offsets, query, options);
+}
+
+MlsProjection mlsProject(Positions points, const NeighborLists& neighbors, const MlsProjectionOptions& options,
+                         std::span<const Vec3> orientation, const ProgressFn& progress) {
+  checkOptions(options);
+  checkCloud(points, neighbors, orientation);
+  const std::size_t n = points.size();
+  MlsProjection result;
+  result.positions.resize(n);
+  result.displacement.resize(n);
+  result.normal.resize(n);
+  result.status.resize(n);
+  parallelFor(
+      n,
+      [&](std::size_t i) {
+        const std::span<const Index> nbrs = neighbors.of(i);
+        const Vec3& query = points[i];
+        // one buffer a thread, grown to the largest neighborhood once
+        thread_local std::vector<Vec3> offsets;
+        offsets.resize(nbrs.size());
+        for (std::size_t j = 0; j < nbrs.size(); ++j) offsets[j] = points[nbrs[j]] - query;
+        MlsPointProjection projected = projectNeighborhood(offsets, query, options);
+        if (!orientation.empty() && projected.normal.dot(orientation[i]) < 0) {
+          projected.normal = -projected.normal;
+          projected.displacement = -projected.displacement;
+        }
+        result.positions[i] = projected.position;
+        result.displacement[i] = projected.displacement;
+        result.normal[i] = projected.normal;
+        result.status[i] = projected.status;
+      },
+      progress);
+  for (std::size_t i = 0; i < n; ++i) result.emptyNeighborhoods += neighbors.of(i).empty();
+  return result;
+}
+
+}  // namespace pcflow

@@ -1,0 +1,120 @@
+// The two-step MLS projection of Alexa et al. 2003 ("Computing and rendering
+// point set surfaces", §3), as the MLS smoothing notes (Floater-notes, "MLS
+// Projection - For Smoothing") describe it, with the Gaussian weight
+//   theta(d) = exp(-d^2 / h^2).
+// For a point r with neighbors p_i:
+//  1. the reference plane H = {x : n.x = n.r + t}, through q = r + t n, is the
+//     local minimum near t = 0 of
+//       E(n, t) = sum_i (n.(p_i - r - t n))^2 theta(|p_i - r - t n|),
+//     started at t = 0 with n the weighted PCA normal about r (the exact
+//     minimiser over n at t = 0: smallest eigenvector of sum theta_i a_i a_i^T,
+//     a_i = p_i - r), and refined by Newton's method on (n in S^2, t).
+//     theta depends on q, which makes the problem non-linear in t.
+//  2. a polynomial height g(x, y) of degree 1 or 2 over H, in the frame
+//     centred at q with n as its z axis, by least squares weighted by
+//     theta(|p_i - q|); the projection is q + g(0, 0) n, its normal the
+//     normal of the graph of g at (0, 0).
+//
+//   MlsProjection moved = mlsProject(points, knnAll(points, {.k = 16}), {.degree = 2});
+//
+// Every point is projected from the input positions only, so the result
+// depends neither on the order nor on the thread count.
+#pragma once
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "pcflow/geometry/fits/fit_status.hpp"
+#include "pcflow/geometry/neighbor_lists.hpp"
+#include "pcflow/geometry/progress.hpp"
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+struct MlsProjectionOptions {
+  // h of theta(d) = exp(-d^2 / h^2). 0: each neighborhood's own farthest
+  // neighbor distance (that neighbor then weighs e^-1, as with PCL's
+  // MovingLeastSquares and its default sqr_gauss_param = radius^2). Must be
+  // >= 0 and finite.
+  double radius = 0;
+  // The height polynomial's degree: 1 (a plane: biased by the curvature,
+  // Digne et al. 2011, Theorem 2) or 2 (a quadric: no bias to second order).
+  int degree = 2;
+  // Step 1 stops when a Newton step moves t by less than tolerance * h and
+  // turns n by less than tolerance radians. > 0.
+  double tolerance = 1e-9;
+  // Newton steps at most; 0 keeps the start (t = 0, the PCA normal), which is
+  // the notes' hole-filling variant. A neighborhood that has not converged
+  // within them is unstable.
+  int maxIterations = 20;
+};
+
+// Step 1's plane: normal n (unit) and offset t, so that q = r + t n.
+struct MlsReferencePlane {
+  Vec3 normal = Vec3::Zero();
+  double offset = 0;
+  int iterations = 0;     // Newton steps taken
+  bool converged = false;
+  FitStatus status = FitStatus::undefined;  // undefined: no start (see mlsReferencePlane)
+};
+
+// One point's projection.
+struct MlsPointProjection {
+  Vec3 position = Vec3::Zero();  // q + g(0, 0) n; the query itself where undefined
+  // (position - query) . normal: the signed length of the move, which is
+  // along the reference normal n (t + g(0, 0)), measured along `normal`
+  double displacement = 0;
+  // the unit normal of the graph of g at (0, 0): (n - g_x e_x - g_y e_y)
+  // normalised, on n's side; zero where undefined
+  Vec3 normal = Vec3::Zero();
+  FitStatus status = FitStatus::undefined;
+  MlsReferencePlane plane;
+};
+
+// E(n, t) of step 1 for `query` and its `neighbors` (their positions),
+// kernel width h > 0. For tests and for callers checking a plane.
+double mlsPlaneEnergy(std::span<const Vec3> neighbors, const Vec3& query, const Vec3& normal, double offset,
+                      double h);
+
+// Step 1 alone. undefined: fewer than 3 neighbors, neighbors (about the
+// query) on a line or a point, non-finite input, or no minimum with
+// |t| < h (E has no local minimum near r: beyond |t| = h it decreases to
+// 0 as the plane leaves every kernel); unstable: not converged within
+// maxIterations.
+MlsReferencePlane mlsReferencePlane(std::span<const Vec3> neighbors, const Vec3& query, double h,
+                                    const MlsProjectionOptions& options = {});
+
+// Steps 1 and 2 for one point, with h = options.radius, or the farthest
+// neighbor's distance when it is 0. undefined where step 1 is, with fewer
+// neighbors than the polynomial's coefficients (3 for degree 1, 6 for 2), or
+// where its least squares are singular (the neighbors' footprints on H on a
+// line); unstable where step 1 is, or with fewer than twice the
+// coefficients; stable otherwise. std::invalid_argument for options out of
+// range.
+MlsPointProjection mlsProjectPoint(std::span<const Vec3> neighbors, const Vec3& query,
+                                   const MlsProjectionOptions& options = {});
+
+struct MlsProjection {
+  std::vector<Vec3> positions;      // unmoved where undefined
+  std::vector<double> displacement; // 0 where undefined
+  std::vector<Vec3> normal;         // zero where undefined
+  std::vector<FitStatus> status;
+  std::size_t emptyNeighborhoods = 0;  // points with no neighbors (undefined too)
+
+  std::size_t size() const { return status.size(); }
+};
+
+// Every point of the cloud from its neighbor list (used as is: it holds the
+// point itself when built with includeSelf). `orientation`, when not empty
+// (one per point): each normal, and so its displacement's sign, is turned to
+// agree with the point's orientation vector where that is nonzero; otherwise
+// the PCA start's sign is kept (arbitrary, deterministic). Parallel and
+// bit-identical at any thread count. Progress counts points.
+// std::invalid_argument for fewer than 3 points, a non-finite position,
+// lists or orientations that do not fit the cloud, or options out of range
+// (radius < 0 or not finite, degree not 1 or 2, tolerance <= 0,
+// maxIterations < 0).
+MlsProjection mlsProject(Positions points, const NeighborLists& neighbors, const MlsProjectionOptions& options = {},
+                         std::span<const Vec3> orientation = {}, const ProgressFn& progress = {});
+
+}  // namespace pcflow
