@@ -1,6 +1,5 @@
 #include "pcflow/geometry/smoothing/mls_projection.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -41,11 +40,12 @@ struct PcaStart {
   bool defined = false;
 };
 
-PcaStart pcaStart(std::span<const Vec3> offsets) {
+PcaStart pcaStart(std::span<const Vec3> offsets, std::span<double> weights) {
   Mat3 moments = Mat3::Zero();
-  for (const Vec3& a : offsets) {
-    const double theta = std::exp(-a.squaredNorm());
-    moments.selfadjointView<Eigen::Lower>().rankUpdate(a, theta);
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    const Vec3& a = offsets[i];
+    weights[i] = std::exp(-a.squaredNorm());
+    moments.selfadjointView<Eigen::Lower>().rankUpdate(a, weights[i]);
   }
   moments = moments.selfadjointView<Eigen::Lower>();
   if (!moments.allFinite()) return {};
@@ -68,7 +68,10 @@ struct PlaneTerms {
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
 };
 
-PlaneTerms planeTerms(std::span<const Vec3> offsets, const TangentFrame& frame, double t) {
+// weights: theta(|a_i - t n|) of each neighbor; read when `knownWeights`
+// (t = 0, from the PCA start), written otherwise.
+PlaneTerms planeTerms(std::span<const Vec3> offsets, const TangentFrame& frame, double t, std::span<double> weights,
+                      bool knownWeights) {
   // Each term is F(d, t) = e^2 w with d = n.a, e = d - t and
   // w = exp(phi), phi = -|a - t n|^2 = -(|a|^2 - 2 t d + t^2):
   // phi_d = 2t, phi_t = 2e, phi_dd = 0, phi_dt = 2, phi_tt = -2, so
@@ -79,12 +82,14 @@ PlaneTerms planeTerms(std::span<const Vec3> offsets, const TangentFrame& frame, 
   //   dF/du = F_d b, d2F/du2 = F_dd b b^T - F_d d I, d2F/du dt = F_dt b.
   PlaneTerms terms;
   double huu = 0, huv = 0, hvv = 0, hut = 0, hvt = 0, htt = 0, gu = 0, gv = 0, gt = 0, curvature = 0;
-  for (const Vec3& a : offsets) {
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    const Vec3& a = offsets[i];
     const double d = frame.normal.dot(a);
     const double bu = frame.tangent.dot(a);
     const double bv = frame.bitangent.dot(a);
     const double e = d - t;
-    const double w = std::exp(-(a - t * frame.normal).squaredNorm());
+    if (!knownWeights) weights[i] = std::exp(-(a - t * frame.normal).squaredNorm());
+    const double w = weights[i];
     const double we = w * e;
     const double fd = 2 * we * (1 + e * t);
     const double fdd = w * (2 + 4 * e * t * (2 + e * t));
@@ -116,10 +121,37 @@ Vec3 turned(const TangentFrame& frame, double ux, double uy) {
   return (std::cos(angle) * frame.normal + std::sin(angle) * direction).normalized();
 }
 
-// Damping of a Newton step whose Hessian is not positive definite or which
-// does not lower E: H + mu I, mu from 1e-6 of H's scale, times 10 each try.
-constexpr int maxDampings = 12;
+// x solving (H + mu I) x = b by Cholesky; false when H + mu I is not
+// positive definite.
+bool solvePositiveDefinite(const Eigen::Matrix3d& hessian, double mu, const Eigen::Vector3d& b, Eigen::Vector3d& x) {
+  const double l00s = hessian(0, 0) + mu;
+  if (!(l00s > 0)) return false;
+  const double l00 = std::sqrt(l00s);
+  const double l10 = hessian(1, 0) / l00, l20 = hessian(2, 0) / l00;
+  const double l11s = hessian(1, 1) + mu - l10 * l10;
+  if (!(l11s > 0)) return false;
+  const double l11 = std::sqrt(l11s);
+  const double l21 = (hessian(2, 1) - l20 * l10) / l11;
+  const double l22s = hessian(2, 2) + mu - l20 * l20 - l21 * l21;
+  if (!(l22s > 0)) return false;
+  const double l22 = std::sqrt(l22s);
+  const double y0 = b[0] / l00, y1 = (b[1] - l10 * y0) / l11, y2 = (b[2] - l20 * y0 - l21 * y1) / l22;
+  x[2] = y2 / l22;
+  x[1] = (y1 - l21 * x[2]) / l11;
+  x[0] = (y0 - l10 * x[1] - l20 * x[2]) / l00;
+  return x.allFinite();
+}
+
+// Levenberg-Marquardt damping of a Newton step whose Hessian is not
+// positive definite or which does not lower E: H + mu I. Each step first
+// tries mu = 0 (plain Newton, quadratic convergence near the minimum), then
+// the damping that worked last divided by 4, times 4 for each failure; mu
+// starts at 1e-6 of H's largest diagonal term. Kept from step to step, it
+// saves the climb from 1e-6 where the Hessian stays indefinite for several
+// steps (neighborhoods whose noise is of the order of h).
+constexpr int maxDampings = 16;
 constexpr double firstDamping = 1e-6;
+constexpr double dampingFactor = 4;
 // A step is kept when it lowers E, or raises it by no more than the sum's
 // rounding: near the minimum a step of 1e-8 changes E by 1e-16 of itself,
 // below what a sum of a few dozen terms resolves, and the step is still
@@ -130,38 +162,43 @@ constexpr double energyRounding = 1e-13;
 // damping, every step kept inside |t| < 1 (= h), the basin of the local
 // minimum near r (on a plane E(t) ~ t^2 exp(-t^2) grows up to |t| = h and
 // falls beyond it).
-MlsReferencePlane referencePlane(std::span<const Vec3> offsets, const MlsProjectionOptions& options) {
+// `weights` ends with theta(|a_i - t n|) at the plane found (step 2's
+// weights); `trialWeights` is scratch of the same size.
+MlsReferencePlane referencePlane(std::span<const Vec3> offsets, const MlsProjectionOptions& options,
+                                 std::vector<double>& weights, std::vector<double>& trialWeights) {
   MlsReferencePlane plane;
   if (offsets.size() < PlaneFit::minNeighbors) return plane;
-  const PcaStart start = pcaStart(offsets);
+  const PcaStart start = pcaStart(offsets, weights);
   if (!start.defined) return plane;
   TangentFrame frame = frameAround(start.normal);
   double t = 0;
-  PlaneTerms terms = options.maxIterations > 0 ? planeTerms(offsets, frame, t) : PlaneTerms{};
+  PlaneTerms terms = options.maxIterations > 0 ? planeTerms(offsets, frame, t, weights, true) : PlaneTerms{};
+  double lastDamping = 0;
   while (plane.iterations < options.maxIterations) {
-    const double scale = std::max(terms.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+    const double smallest = firstDamping * std::max(terms.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
     bool stepped = false;
     double mu = 0;
     for (int damping = 0; damping <= maxDampings && !stepped; ++damping) {
-      const Eigen::LLT<Eigen::Matrix3d> solver(terms.hessian + mu * Eigen::Matrix3d::Identity());
-      mu = mu == 0 ? firstDamping * scale : 10 * mu;
-      if (solver.info() != Eigen::Success) continue;
-      const Eigen::Vector3d step = -solver.solve(terms.gradient);
-      if (!step.allFinite()) continue;
+      Eigen::Vector3d step;
+      const bool solved = solvePositiveDefinite(terms.hessian, mu, -terms.gradient, step);
       // converged: an undamped step this small moves the plane by rounding only
-      if (damping == 0 && step.head<2>().norm() < options.tolerance && std::abs(step[2]) < options.tolerance) {
+      if (solved && mu == 0 && step.head<2>().norm() < options.tolerance && std::abs(step[2]) < options.tolerance) {
         plane.converged = true;
         break;
       }
-      const double trialOffset = t + step[2];
-      if (!(std::abs(trialOffset) < 1)) continue;
-      const TangentFrame trialFrame = frameAround(turned(frame, step[0], step[1]));
-      const PlaneTerms trial = planeTerms(offsets, trialFrame, trialOffset);
-      if (!(trial.energy <= terms.energy * (1 + energyRounding))) continue;
-      frame = trialFrame;
-      t = trialOffset;
-      terms = trial;
-      stepped = true;
+      if (solved && std::abs(t + step[2]) < 1) {
+        const TangentFrame trialFrame = frameAround(turned(frame, step[0], step[1]));
+        const PlaneTerms trial = planeTerms(offsets, trialFrame, t + step[2], trialWeights, false);
+        if (trial.energy <= terms.energy * (1 + energyRounding)) {
+          weights.swap(trialWeights);
+          frame = trialFrame;
+          t += step[2];
+          terms = trial;
+          stepped = true;
+          lastDamping = mu;
+        }
+      }
+      mu = mu == 0 ? std::max(lastDamping / dampingFactor, smallest) : dampingFactor * mu;
     }
     if (!stepped) break;
     ++plane.iterations;
@@ -183,17 +220,21 @@ MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& que
   MlsPointProjection result;
   result.position = query;
   if (!(h > 0)) return result;
-  MlsReferencePlane plane = referencePlane(offsets, options);
+  thread_local std::vector<double> weights, trialWeights;
+  weights.resize(offsets.size());
+  trialWeights.resize(offsets.size());
+  MlsReferencePlane plane = referencePlane(offsets, options, weights, trialWeights);
   if (plane.status == FitStatus::undefined) {
     result.plane = plane;
     return result;
   }
-  // Step 2: g over the frame centred at q = t n (scaled), weights theta(|p_i - q|).
+  // Step 2: g over the frame centred at q = t n (scaled), weights
+  // theta(|p_i - q|): those of step 1 at its last plane.
   const TangentFrame frame = frameAround(plane.normal);
   const Vec3 q = plane.offset * plane.normal;
   HeightFieldFit fit;
   fit.init(q, frame, {.degree = options.degree, .scale = 1});
-  for (const Vec3& a : offsets) fit.add(a, std::exp(-(a - q).squaredNorm()));
+  for (std::size_t i = 0; i < offsets.size(); ++i) fit.add(offsets[i], weights[i]);
   const FitStatus heightStatus = fit.finalize();
   // q + g(0, 0) n - r, in lengths: a move along n
   const double move = h * (plane.offset + fit.height());
@@ -292,7 +333,8 @@ MlsReferencePlane mlsReferencePlane(std::span<const Vec3> neighbors, const Vec3&
   std::vector<Vec3> offsets;
   offsets.reserve(neighbors.size());
   for (const Vec3& p : neighbors) offsets.push_back((p - query) / h);
-  MlsReferencePlane plane = referencePlane(offsets, options);
+  std::vector<double> weights(offsets.size()), trialWeights(offsets.size());
+  MlsReferencePlane plane = referencePlane(offsets, options, weights, trialWeights);
   plane.offset *= h;
   return plane;
 }
