@@ -16,6 +16,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addPcaFrame(registry);
   nodes::addOrientNormals(registry);
   nodes::addCurvatureEstimator(registry);
+  nodes::addMlsProject(registry);
   nodes::addCompare(registry);
   nodes::addWritePoints(registry);
   nodes::addWriteTable(registry);

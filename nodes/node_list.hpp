@@ -15,6 +15,7 @@ void addKnn(Registry& registry);
 void addRadiusGraph(Registry& registry);
 void addPcaFrame(Registry& registry);
 void addCurvatureEstimator(Registry& registry);
+void addMlsProject(Registry& registry);
 void addOrientNormals(Registry& registry);
 void addCompare(Registry& registry);
 void addWritePoints(Registry& registry);
