@@ -31,7 +31,7 @@ TangentFrame frameAround(const Vec3& n) {
 
 // The PCA start of step 1: at t = 0, E(n, 0) = n^T (sum theta_i a_i a_i^T) n,
 // minimised over unit n by the smallest eigenvector (the notes' "t = 0,
-// solve for the initial n"; Alexa et al. 2003, §3.1). Covariance about r,
+// solve for the initial n"). Covariance about r,
 // not about the centroid: that is E at t = 0. computeDirect (closed form):
 // its small eigenvector is only good to a few digits when the neighborhood
 // is flat, which the Newton steps then refine to rounding.

@@ -1,5 +1,5 @@
 // The two-step MLS projection of Alexa et al. 2003 ("Computing and rendering
-// point set surfaces", §3), as the MLS smoothing notes (Floater-notes, "MLS
+// point set surfaces"), as the MLS smoothing notes (Floater-notes, "MLS
 // Projection - For Smoothing") describe it, with the Gaussian weight
 //   theta(d) = exp(-d^2 / h^2).
 // For a point r with neighbors p_i:
@@ -61,8 +61,9 @@ struct MlsReferencePlane {
 // One point's projection.
 struct MlsPointProjection {
   Vec3 position = Vec3::Zero();  // q + g(0, 0) n; the query itself where undefined
-  // (position - query) . normal: the signed length of the move, which is
-  // along the reference normal n (t + g(0, 0)), measured along `normal`
+  // the signed length of the move, position - query = (t + g(0, 0)) n:
+  // +|position - query| when it goes to the side `normal` points to
+  // (n . normal > 0 always), 0 where undefined
   double displacement = 0;
   // the unit normal of the graph of g at (0, 0): (n - g_x e_x - g_y e_y)
   // normalised, on n's side; zero where undefined
@@ -76,11 +77,13 @@ struct MlsPointProjection {
 double mlsPlaneEnergy(std::span<const Vec3> neighbors, const Vec3& query, const Vec3& normal, double offset,
                       double h);
 
-// Step 1 alone. undefined: fewer than 3 neighbors, neighbors (about the
-// query) on a line or a point, non-finite input, or no minimum with
-// |t| < h (E has no local minimum near r: beyond |t| = h it decreases to
-// 0 as the plane leaves every kernel); unstable: not converged within
-// maxIterations.
+// Step 1 alone: Newton steps from the PCA start, damped where they would
+// not lower E, and kept within |t| < h (beyond it E decreases to 0 as the
+// plane leaves every kernel: the local minimum wanted is the one near r).
+// undefined: fewer than 3 neighbors, neighbors (about the query) on a line
+// or a point, or non-finite input; unstable: fewer than 6 neighbors, or not
+// converged within maxIterations. std::invalid_argument for h not positive
+// and finite or options out of range.
 MlsReferencePlane mlsReferencePlane(std::span<const Vec3> neighbors, const Vec3& query, double h,
                                     const MlsProjectionOptions& options = {});
 

@@ -388,4 +388,7 @@ TEST_CASE("MLS projection rejects bad input with a message that says what is wro
   std::atomic<std::size_t> done{0};
   mlsProject(points, neighbors, {}, {}, [&](std::size_t items) { done += items; });
   CHECK(done == 100);
+  // a listener that throws cancels: the exception reaches the caller
+  CHECK_THROWS_WITH(mlsProject(points, neighbors, {}, {}, [](std::size_t) { throw std::runtime_error("cancelled"); }),
+                    "cancelled");
 }
