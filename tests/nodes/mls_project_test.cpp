@@ -121,6 +121,12 @@ nodes:
   CHECK_THAT(collinear.record("mls").warnings[0], Catch::Contains("40 of 40 projections are undefined"));
 }
 
+TEST_CASE("MLSProject gives the same bytes at 1 and 2 threads", "[nodes][mls_projection]") {
+  const auto one = test::runPipeline(noisySpherePipeline("{}"), {.threads = 1, .useCache = false});
+  const auto two = test::runPipeline(noisySpherePipeline("{}"), {.threads = 2, .useCache = false});
+  CHECK(digestValue(one.output("mls").as<PointCloud>()) == digestValue(two.output("mls").as<PointCloud>()));
+}
+
 TEST_CASE("MLSProject keeps an input's origin column", "[nodes][mls_projection]") {
   // a cloud that is itself a subset of a raw cloud: origin points there
   std::vector<Vec3> points;
