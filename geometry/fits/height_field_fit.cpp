@@ -60,13 +60,15 @@ void HeightFieldFit::add(const Vec3& p, double w) {
   const Vec3 q = (p - query_) / scale_;  // eq. 30, in the query's frame
   Basis phi;
   const int count = basis(q.dot(frame_.tangent), q.dot(frame_.bitangent), phi);
-  // the lower triangle of the degree's own block only (21 products for degree 2, not 15 x 15)
+  // the lower triangle of the degree's own block only (21 products for degree 2, not 15 x 15),
+  // column by column: contiguous in the column-major matrix (each entry gets the same
+  // single product whatever the order)
   const double h = q.dot(frame_.normal);
-  for (int a = 0; a < count; ++a) {
-    const double wa = w * phi[a];
-    for (int b = 0; b <= a; ++b) normalMatrix_(a, b) += wa * phi[b];
-    rightHandSide_[a] += wa * h;
-  }
+  Basis weighted;
+  for (int a = 0; a < count; ++a) weighted[a] = w * phi[a];
+  for (int b = 0; b < count; ++b)
+    for (int a = b; a < count; ++a) normalMatrix_(a, b) += weighted[a] * phi[b];
+  for (int a = 0; a < count; ++a) rightHandSide_[a] += weighted[a] * h;
   ++neighborCount_;
 }
 
