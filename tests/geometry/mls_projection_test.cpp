@@ -156,9 +156,9 @@ TEST_CASE("MLS projection of a noisy sphere: degree 2 removes the curvature bias
   // (1 - 1/e) = 0.418 h^2, so degree 1 lands about 0.209 h^2 / R = 1.3e-3
   // inside (Digne et al. 2011, Theorem 2: the plane's bias is H r^2 / 4 for
   // a uniform disk) - more than the noise it removes. Degree 2 fits the
-  // cap's parabola: its bias is of order h^4 / R^3 (1e-5), and what is left
-  // is the fit's noise, about 0.5 sigma (see the plane test). Distances are
-  // | |p| - R |, exact.
+  // cap's parabola: its bias is below h^4 / (8 R^3) = 5e-6 (the zero-noise
+  // test), and what is left is the fit's noise, about 0.5 sigma (see the
+  // plane test). Distances are | |p| - R |, exact.
   const double radius = 1;
   const std::vector<Vec3> points = radialNoise(fibonacciSphere(20000, radius), 0.001, 3);
   const NeighborLists neighbors = knnAll(points, {.k = 32});
@@ -213,7 +213,8 @@ TEST_CASE("MLS projection without noise: a plane stays put, a sphere moves by it
     // neighborhood, h^4 / (8 R^3) (for a uniform disk, the least-squares
     // line through u^2 on [0, h^2] misses u = 0 by h^4 / 6, so 1/6 of it).
     // So no point moves by more than h_i^4 / (8 R^3), h_i its farthest
-    // neighbor: about 4e-7 here, against 5e-4 for degree 1. Measured: 0.17
+    // neighbor (spacing 0.05, h about 2.3 spacing = 0.11): about 2.5e-6 here,
+    // against a bias of 0.209 h^2 / R = 1.3e-3 for degree 1. Measured: 0.17
     // of it at worst, as the uniform disk's 1/6 says; checked against 1/4.
     const double radius = 2;
     const std::vector<Vec3> points = fibonacciSphere(20000, radius);
