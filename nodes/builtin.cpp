@@ -18,6 +18,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addCurvatureEstimator(registry);
   nodes::addRobustNormal(registry);
   nodes::addRobustDenoise(registry);
+  nodes::addMlsProject(registry);
   nodes::addCompare(registry);
   nodes::addSurfaceDistance(registry);
   nodes::addWritePoints(registry);

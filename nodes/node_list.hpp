@@ -17,6 +17,7 @@ void addPcaFrame(Registry& registry);
 void addCurvatureEstimator(Registry& registry);
 void addRobustNormal(Registry& registry);
 void addRobustDenoise(Registry& registry);
+void addMlsProject(Registry& registry);
 void addOrientNormals(Registry& registry);
 void addCompare(Registry& registry);
 void addSurfaceDistance(Registry& registry);
