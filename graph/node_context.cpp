@@ -1,7 +1,6 @@
 #include "pcflow/graph/node_context.hpp"
 
 #include <algorithm>
-
 #include <stdexcept>
 
 namespace pcflow {
@@ -107,7 +106,10 @@ void NodeContext::throwIfCancelled() const {
   if (hooks_.cancelled()) throw Cancelled();
 }
 
-void NodeContext::note(const std::string& key, const std::string& value) { notes_.emplace_back(key, value); }
+void NodeContext::note(const std::string& key, const std::string& value) {
+  const std::pair<std::string, std::string> fact(key, value);
+  if (std::find(notes_.begin(), notes_.end(), fact) == notes_.end()) notes_.push_back(fact);
+}
 
 void NodeContext::warn(const std::string& message) { hooks_.warn(message); }
 

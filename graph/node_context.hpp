@@ -91,7 +91,8 @@ class NodeContext {
   // from `from` to `to`; it throws Cancelled once the run is cancelled.
   ProgressFn progress(std::size_t total, double from = 0, double to = 1);
   void throwIfCancelled() const;
-  // A fact worth showing in `--explain` (e.g. the spacing a length used).
+  // A fact worth showing in `--explain` (e.g. the spacing a length used),
+  // once: a repeat of a noted key and value (three lengths in spacings) is dropped.
   void note(const std::string& key, const std::string& value);
   void warn(const std::string& message);
   // A file a sink wrote, as AtomicFile::commit() (or writePoints, writePng)

@@ -72,6 +72,13 @@ TEST_CASE("RobustDenoise: Sample, AddNoise, grown RadiusGraph, RobustDenoise den
   }
 }
 
+TEST_CASE("RobustDenoise: --explain notes the spacing once for its three lengths", "[nodes][robust_denoise]") {
+  const auto result = test::runPipeline(denoisePipeline("method: fleishman"));
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : result.record("denoised").notes) keys.push_back(key);
+  CHECK(keys == std::vector<std::string>{"spacing", "sigma_g", "sigma_w", "tolerance"});
+}
+
 TEST_CASE("RobustDenoise: identical bytes at 1 and 2 threads", "[nodes][robust_denoise]") {
   const auto one = test::runPipeline(denoisePipeline("passes: 2"), {.threads = 1});
   const auto two = test::runPipeline(denoisePipeline("passes: 2"), {.threads = 2});
