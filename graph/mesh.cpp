@@ -7,7 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "pcflow/geometry/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/graph/column_list.hpp"
 #include "pcflow/geometry/bounding_box.hpp"
 #include "pcflow/graph/compare_util.hpp"

@@ -1,7 +1,7 @@
-// Neighbors: CSR adjacency (geometry/neighbor_lists.hpp) as a graph value,
+// Neighbors: CSR adjacency (geometry/neighborhoods/neighbor_lists.hpp) as a graph value,
 // tied to the cloud it was built on.
 #pragma once
-#include "pcflow/geometry/neighbor_lists.hpp"
+#include "pcflow/geometry/neighborhoods/neighbor_lists.hpp"
 #include "pcflow/graph/type_info.hpp"
 
 namespace pcflow {

@@ -1,6 +1,6 @@
 // AddNoise: the survey's perturbation models (§6.2) — position noise, normal
 // noise, normal flips, outliers. The ground truth (`truth.*`) is left untouched.
-#include "pcflow/geometry/noise.hpp"
+#include "pcflow/geometry/sampling/noise.hpp"
 
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/lengths.hpp"

@@ -8,7 +8,7 @@
 #include <mutex>
 
 #include "pcflow/geometry/bounding_box.hpp"
-#include "pcflow/geometry/spacing.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 
 namespace pcflow::nodes {
 namespace {

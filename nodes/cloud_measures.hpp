@@ -7,7 +7,7 @@
 
 namespace pcflow::nodes {
 
-double cloudSpacing(const PointCloud& cloud);   // estimateSpacing (geometry/spacing.hpp)
+double cloudSpacing(const PointCloud& cloud);   // estimateSpacing (geometry/neighborhoods/spacing.hpp)
 double cloudDiagonal(const PointCloud& cloud);  // boundingBoxDiagonal (geometry/bounding_box.hpp)
 // How many measures were computed rather than remembered, since the process
 // started: what the tests of the memo count.

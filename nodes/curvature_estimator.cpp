@@ -1,8 +1,8 @@
 // CurvatureEstimator: the survey's differential estimators (Table 1) on each
 // point's neighbor list: normal, principal curvatures and directions, H, K.
-#include "pcflow/geometry/curvature_estimation.hpp"
+#include "pcflow/geometry/curvature/curvature_estimation.hpp"
 
-#include "pcflow/geometry/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/fit_columns.hpp"

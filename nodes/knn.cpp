@@ -1,5 +1,5 @@
 // KNN: the k nearest neighbors of every point (exact, ties broken by index).
-#include "pcflow/geometry/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"

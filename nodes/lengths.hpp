@@ -10,7 +10,7 @@
 namespace pcflow::nodes {
 
 // The absolute value of length parameter `name` for `cloud`. `spacing`
-// multiplies the cloud's mean spacing (geometry/spacing.hpp), `diagonal`
+// multiplies the cloud's mean spacing (geometry/neighborhoods/spacing.hpp), `diagonal`
 // its bounding-box diagonal; `auto` calls autoRule. The value used is noted
 // for --explain.
 double resolveLength(NodeContext& context, std::string_view name, const PointCloud& cloud,

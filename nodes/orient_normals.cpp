@@ -1,9 +1,9 @@
 // OrientNormals: consistent signs for a cloud's normals, along a minimum
 // spanning tree of the neighbor graph (Hoppe et al. 1992), toward a
 // viewpoint, or on a copy smoothed by mean curvature motion (Digne et al.).
-#include "pcflow/geometry/orientation.hpp"
-#include "pcflow/geometry/scale_space_orientation.hpp"
-#include "pcflow/geometry/spacing.hpp"
+#include "pcflow/geometry/normals/orientation.hpp"
+#include "pcflow/geometry/normals/scale_space_orientation.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/cloud_measures.hpp"

@@ -1,6 +1,6 @@
 // PCAFrame: weighted PCA of each neighborhood (survey eq. 25–28): unoriented
 // normal, tangent frame, eigenvalues, surface variation, fit status.
-#include "pcflow/geometry/pca_frames.hpp"
+#include "pcflow/geometry/normals/pca_frames.hpp"
 
 #include "pcflow/graph/frames.hpp"
 #include "pcflow/graph/neighbors.hpp"

@@ -2,9 +2,9 @@
 // from the point by short steps (Mederos et al. §3).
 #include <cstdio>
 
-#include "pcflow/geometry/grown_neighborhoods.hpp"
-#include "pcflow/geometry/kd_tree.hpp"
-#include "pcflow/geometry/spacing.hpp"
+#include "pcflow/geometry/neighborhoods/grown_neighborhoods.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/cloud_measures.hpp"

@@ -5,7 +5,7 @@
 #include "pcflow/geometry/io/png.hpp"
 #include "pcflow/geometry/render/attribute_colors.hpp"
 #include "pcflow/geometry/render/render.hpp"
-#include "pcflow/geometry/spacing.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/lengths.hpp"

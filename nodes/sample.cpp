@@ -1,6 +1,6 @@
 // Sample: analytic shapes sampled uniformly by area, with exact ground truth
 // in the `truth.*` columns (docs/attributes.md), apart from any estimate.
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/node_list.hpp"

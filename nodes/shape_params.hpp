@@ -2,7 +2,7 @@
 // names an analytic shape: Sample draws points on it, SurfaceDistance
 // measures points against it, so the two read the same names.
 #pragma once
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 #include "pcflow/graph/node_context.hpp"
 #include "pcflow/graph/node_spec.hpp"
 

@@ -1,8 +1,8 @@
 // SurfaceDistance: the distance of every point to the true surface, a Sample
-// shape (geometry/shape_distance.hpp) or a triangle mesh
-// (geometry/mesh_distance.hpp); the column a denoiser is scored by.
-#include "pcflow/geometry/mesh_distance.hpp"
-#include "pcflow/geometry/shape_distance.hpp"
+// shape (geometry/sampling/shape_distance.hpp) or a triangle mesh
+// (geometry/meshing/mesh_distance.hpp); the column a denoiser is scored by.
+#include "pcflow/geometry/meshing/mesh_distance.hpp"
+#include "pcflow/geometry/sampling/shape_distance.hpp"
 #include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/node_list.hpp"

@@ -26,11 +26,11 @@
 #include <string>
 #include <vector>
 
-#include "pcflow/geometry/curvature_estimation.hpp"
-#include "pcflow/geometry/kd_tree.hpp"
+#include "pcflow/geometry/curvature/curvature_estimation.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/metrics.hpp"
-#include "pcflow/geometry/noise.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/noise.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 #include "svg_chart.hpp"
 
 using namespace pcflow;

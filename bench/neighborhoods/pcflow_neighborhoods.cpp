@@ -39,14 +39,14 @@
 #include "pcflow/geometry/bounding_box.hpp"
 #include "pcflow/geometry/io/read_points.hpp"
 #include "pcflow/geometry/io/scene_file.hpp"
-#include "pcflow/geometry/kd_tree.hpp"
-#include "pcflow/geometry/noise.hpp"
-#include "pcflow/geometry/orientation.hpp"
-#include "pcflow/geometry/pca_frames.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
+#include "pcflow/geometry/sampling/noise.hpp"
+#include "pcflow/geometry/normals/orientation.hpp"
+#include "pcflow/geometry/normals/pca_frames.hpp"
 #include "pcflow/geometry/random.hpp"
-#include "pcflow/geometry/scale_space_orientation.hpp"
-#include "pcflow/geometry/shapes.hpp"
-#include "pcflow/geometry/spacing.hpp"
+#include "pcflow/geometry/normals/scale_space_orientation.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 
 using namespace pcflow;
 using pcflow::bench::readBin;

@@ -18,7 +18,7 @@
 
 #include "pcflow/geometry/io/png.hpp"
 #include "pcflow/geometry/render/render.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 
 using namespace pcflow;
 

@@ -53,7 +53,7 @@
 #include <cstddef>
 
 #include "pcflow/geometry/fits/fit_status.hpp"
-#include "pcflow/geometry/implicit_curvature.hpp"
+#include "pcflow/geometry/curvature/implicit_curvature.hpp"
 #include "pcflow/geometry/kernels.hpp"
 #include "pcflow/geometry/types.hpp"
 

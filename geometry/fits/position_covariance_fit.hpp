@@ -46,7 +46,7 @@
 #include <cstddef>
 
 #include "pcflow/geometry/fits/fit_status.hpp"
-#include "pcflow/geometry/implicit_curvature.hpp"
+#include "pcflow/geometry/curvature/implicit_curvature.hpp"
 #include "pcflow/geometry/types.hpp"
 
 namespace pcflow {

@@ -51,7 +51,7 @@
 #include <complex>
 
 #include "pcflow/geometry/fits/height_field_fit.hpp"
-#include "pcflow/geometry/implicit_curvature.hpp"
+#include "pcflow/geometry/curvature/implicit_curvature.hpp"
 
 namespace pcflow {
 

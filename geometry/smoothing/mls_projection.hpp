@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "pcflow/geometry/fits/fit_status.hpp"
-#include "pcflow/geometry/neighbor_lists.hpp"
+#include "pcflow/geometry/neighborhoods/neighbor_lists.hpp"
 #include "pcflow/geometry/progress.hpp"
 #include "pcflow/geometry/types.hpp"
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "pcflow/geometry/grown_neighborhoods.hpp"
+#include "pcflow/geometry/neighborhoods/grown_neighborhoods.hpp"
 #include "pcflow/geometry/normals/robust_normal.hpp"
 #include "pcflow/geometry/parallel.hpp"
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "pcflow/geometry/fits/fit_status.hpp"
-#include "pcflow/geometry/neighbor_lists.hpp"
+#include "pcflow/geometry/neighborhoods/neighbor_lists.hpp"
 #include "pcflow/geometry/progress.hpp"
 #include "pcflow/geometry/types.hpp"
 
@@ -48,7 +48,7 @@ struct RobustDenoiseOptions {
   int normalIterations = 5;
   // The whole filter this many times. Pass 1 uses the given neighbor lists;
   // each later pass grows fresh ones on the positions the pass before made
-  // (radius sigma_w, kSeed steps: §3, geometry/grown_neighborhoods.hpp).
+  // (radius sigma_w, kSeed steps: §3, geometry/neighborhoods/grown_neighborhoods.hpp).
   int passes = 1;
   std::size_t kSeed = 8;
 };

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "pcflow/geometry/bounding_box.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 
 using pcflow::Vec3;
 

@@ -9,13 +9,13 @@
 #include <mutex>
 #include <vector>
 
-#include "pcflow/geometry/curvature_estimation.hpp"
-#include "pcflow/geometry/kd_tree.hpp"
-#include "pcflow/geometry/orientation.hpp"
-#include "pcflow/geometry/pca_frames.hpp"
-#include "pcflow/geometry/projection_filter.hpp"
-#include "pcflow/geometry/scale_space_orientation.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/curvature/curvature_estimation.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
+#include "pcflow/geometry/normals/orientation.hpp"
+#include "pcflow/geometry/normals/pca_frames.hpp"
+#include "pcflow/geometry/smoothing/projection_filter.hpp"
+#include "pcflow/geometry/normals/scale_space_orientation.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 
 using namespace pcflow;
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "pcflow/geometry/bounding_box.hpp"
-#include "pcflow/geometry/spacing.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/nodes/cloud_measures.hpp"
 #include "support/run_pipeline.hpp"
 

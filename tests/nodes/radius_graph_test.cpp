@@ -2,7 +2,7 @@
 // stays in its sheet, and PCAFrame reads its lists of any length.
 #include <catch2/catch.hpp>
 
-#include "pcflow/geometry/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "support/run_pipeline.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "geometry/robust_test_clouds.hpp"
+#include "geometry/normals/robust_test_clouds.hpp"
 #include "pcflow/graph/pipeline.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "support/run_pipeline.hpp"

@@ -2,7 +2,7 @@
 // the geometry function computes them, in the truth.* namespace.
 #include <catch2/catch.hpp>
 
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/graph/registry.hpp"
 #include "pcflow/nodes/builtin.hpp"

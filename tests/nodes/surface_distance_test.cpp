@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
-#include "pcflow/geometry/mesh_distance.hpp"
-#include "pcflow/geometry/shape_distance.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/meshing/mesh_distance.hpp"
+#include "pcflow/geometry/sampling/shape_distance.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 #include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/graph/table.hpp"

@@ -38,10 +38,10 @@
 #include "../../common/harness_args.hpp"
 #include "../../common/point_files.hpp"
 #include "pcflow/geometry/bounding_box.hpp"
-#include "pcflow/geometry/curvature_estimation.hpp"
-#include "pcflow/geometry/kd_tree.hpp"
-#include "pcflow/geometry/noise.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/curvature/curvature_estimation.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
+#include "pcflow/geometry/sampling/noise.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 
 using namespace pcflow;
 using pcflow::bench::readBin;

@@ -14,7 +14,7 @@
 
 #include "pcflow/geometry/fits/algebraic_shape_operator_fit.hpp"
 #include "pcflow/geometry/random.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 
 using namespace pcflow;
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "pcflow/geometry/fits/height_field_fit.hpp"
-#include "pcflow/geometry/implicit_curvature.hpp"
+#include "pcflow/geometry/curvature/implicit_curvature.hpp"
 #include "pcflow/geometry/random.hpp"
 
 using namespace pcflow;

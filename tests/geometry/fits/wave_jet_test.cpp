@@ -15,7 +15,7 @@
 
 #include "pcflow/geometry/fits/height_field_fit.hpp"
 #include "pcflow/geometry/fits/wave_jet.hpp"
-#include "pcflow/geometry/implicit_curvature.hpp"
+#include "pcflow/geometry/curvature/implicit_curvature.hpp"
 #include "pcflow/geometry/random.hpp"
 
 using namespace pcflow;

@@ -7,7 +7,7 @@
 #include "geometry/io/io_test_util.hpp"
 #include "pcflow/geometry/io/read_points.hpp"
 #include "pcflow/geometry/io/scan_conf.hpp"
-#include "pcflow/geometry/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "support/data.hpp"
 
 using namespace pcflow;

@@ -12,7 +12,7 @@
 
 #include "geometry/render/render_test_util.hpp"
 #include "pcflow/geometry/render/points.hpp"
-#include "pcflow/geometry/shapes.hpp"
+#include "pcflow/geometry/sampling/shapes.hpp"
 
 using namespace pcflow;
 using pcflow::test::coveredPixels;
