@@ -1,7 +1,8 @@
 // CGAL peer harness for the denoising benchmark.
 //
 //   cgal_denoise jet|bilateral POINTS.bin --out OUT.bin [--normals-out NORMALS.bin]
-//                [--threads T] [--k K] [--repeats R] [--iterations N] [--sharpness-angle DEG]
+//                [--threads T] [--k K] [--repeats R]
+//                [--iterations N] [--sharpness-angle DEG] [--orient none|mst]
 //
 // Library calls (kernel: CGAL::Exact_predicates_inexact_constructions_kernel,
 // float64), each repeat from a fresh copy of the input:
@@ -10,29 +11,41 @@
 //               With --normals-out, CGAL::jet_estimate_normals<CGAL::Parallel_tag>
 //               (points, K-1) on the smoothed points (degree_fitting 2) is timed
 //               on its own as "normals_seconds".
-//   bilateral : CGAL::pca_estimate_normals<CGAL::Parallel_tag>(points, K-1), then
-//               N times CGAL::bilateral_smooth_point_set<CGAL::Parallel_tag>(points,
-//               K-1, sharpness_angle = 25 degrees); all of it is "seconds" (the
-//               PCA alone is also reported, as "pca_seconds"). The normals are
-//               the ones bilateral_smooth_point_set leaves.
+//   bilateral : CGAL::pca_estimate_normals<CGAL::Parallel_tag>(points, K-1),
+//               with --orient mst then CGAL::mst_orient_normals(points, K-1),
+//               then N times CGAL::bilateral_smooth_point_set<CGAL::Parallel_tag>
+//               (points, K-1, sharpness_angle = 25 degrees); all of it is
+//               "seconds" (the normal estimation alone, orientation included, is
+//               also reported, as "pca_seconds"). The normals are the ones
+//               bilateral_smooth_point_set leaves.
+//
+// Orientation: bilateral_smooth_point_set weighs a neighbor by
+// exp(-(1 - n_i.n_j)^2 / (1 - cos 25deg)^2), so a neighbor whose normal has the
+// other sign gets weight ~e^-1800: with PCA's unoriented normals (arbitrary
+// sign per point) about half of each neighborhood is ignored. `--orient mst`
+// gives it consistently oriented normals instead; the default, none, is the
+// issue's protocol. mst_orient_normals leaves points of other components
+// unoriented ("unoriented" in the JSON) and reorders the range, hence the
+// input row carried in each entry.
 //
 // K-1: Point_set_processing_3's k counts neighbors *besides* the point itself
 // (it searches k+1 points, see cgal_neighborhoods.cpp), while PCL's and
 // pcflow's K counts the point too; passing K-1 gives the same K-point
-// neighborhoods. Neither function drops or reorders points, so row i of the
-// output is row i of the input.
+// neighborhoods. No function here drops a point.
 //
 // Threads are limited with tbb::global_control(max_allowed_parallelism, T).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/bilateral_smooth_point_set.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/mst_orient_normals.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
 
 #include <tbb/global_control.h>
 
-#include <utility>
+#include <iterator>
+#include <tuple>
 
 #include "denoise_harness.hpp"
 
@@ -46,9 +59,10 @@
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
-using Point_with_normal = std::pair<Point, Vector>;
-using Point_map = CGAL::First_of_pair_property_map<Point_with_normal>;
-using Normal_map = CGAL::Second_of_pair_property_map<Point_with_normal>;
+// Each entry keeps its input row, because mst_orient_normals reorders the range.
+using Entry = std::tuple<Point, Vector, std::size_t>;
+using Point_map = CGAL::Nth_of_tuple_property_map<0, Entry>;
+using Normal_map = CGAL::Nth_of_tuple_property_map<1, Entry>;
 
 constexpr double default_sharpness_angle = 25.0;  // degrees (issue 11)
 
@@ -57,11 +71,12 @@ static unsigned int psp_k(int k_with_self) { return static_cast<unsigned int>(k_
 
 static auto maps() { return CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()); }
 
-static std::vector<Point_with_normal> to_cgal(const std::vector<denoise::Vec3>& raw) {
-  std::vector<Point_with_normal> pwn;
-  pwn.reserve(raw.size());
-  for (const auto& p : raw) pwn.emplace_back(Point(p[0], p[1], p[2]), CGAL::NULL_VECTOR);
-  return pwn;
+static std::vector<Entry> to_cgal(const std::vector<denoise::Vec3>& raw) {
+  std::vector<Entry> entries;
+  entries.reserve(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    entries.emplace_back(Point(raw[i][0], raw[i][1], raw[i][2]), CGAL::NULL_VECTOR, i);
+  return entries;
 }
 
 int main(int argc, char** argv) {
@@ -69,27 +84,34 @@ int main(int argc, char** argv) {
       "cgal_denoise",
       {"jet", "bilateral"},
       {{"--iterations", "N  bilateral: passes of bilateral_smooth_point_set (default 1)"},
-       {"--sharpness-angle", "DEG  bilateral: sharpness_angle in degrees, in (0, 90) (default 25)"}}};
+       {"--sharpness-angle", "DEG  bilateral: sharpness_angle in degrees, in (0, 90) (default 25)"},
+       {"--orient", "none|mst  bilateral: orient the PCA normals with mst_orient_normals first (default none)"}}};
   const denoise::Options opt = denoise::parse_args(argc, argv, spec);
   const bool bilateral = opt.method == "bilateral";
-  if (!bilateral && (opt.extra.count("--iterations") || opt.extra.count("--sharpness-angle")))
-    harness::fail("--iterations and --sharpness-angle are bilateral's flags");
+  if (!bilateral && (opt.extra.count("--iterations") || opt.extra.count("--sharpness-angle") ||
+                     opt.extra.count("--orient")))
+    harness::fail("--iterations, --sharpness-angle and --orient are bilateral's flags");
+  const std::string orient = opt.extra.count("--orient") ? opt.extra.at("--orient") : "none";
+  if (orient != "none" && orient != "mst") harness::fail("--orient expects none or mst, got '" + orient + "'");
   const int iterations = denoise::positive_integer(opt, "--iterations", 1);
   const double sharpness = denoise::positive_number(opt, "--sharpness-angle", default_sharpness_angle);
   if (sharpness >= 90) harness::fail("--sharpness-angle must be below 90 degrees");
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(opt.threads));
 
   const std::vector<denoise::Vec3> raw = denoise::read_input(opt);
-  const std::vector<Point_with_normal> input = to_cgal(raw);
+  const std::vector<Entry> input = to_cgal(raw);
   const unsigned int k = psp_k(opt.k);
 
-  std::vector<Point_with_normal> pwn;
+  std::vector<Entry> pwn;
+  std::size_t unoriented = 0;
   std::vector<double> seconds, normals_seconds, pca_seconds;
   for (int r = 0; r < opt.repeats; ++r) {
     pwn = input;
     const auto t0 = harness::Clock::now();
     if (bilateral) {
       CGAL::pca_estimate_normals<CGAL::Parallel_tag>(pwn, k, maps());
+      if (orient == "mst")
+        unoriented = static_cast<std::size_t>(std::distance(CGAL::mst_orient_normals(pwn, k, maps()), pwn.end()));
       pca_seconds.push_back(harness::seconds_since(t0));
       for (int it = 0; it < iterations; ++it)
         CGAL::bilateral_smooth_point_set<CGAL::Parallel_tag>(pwn, k, maps().sharpness_angle(sharpness));
@@ -108,10 +130,10 @@ int main(int argc, char** argv) {
   std::vector<denoise::Vec3> positions(pwn.size()), normals(pwn.size());
   std::vector<std::size_t> source_row(pwn.size());
   for (std::size_t i = 0; i < pwn.size(); ++i) {
-    const auto& [p, n] = pwn[i];
+    const auto& [p, n, row] = pwn[i];
     positions[i] = {p.x(), p.y(), p.z()};
     normals[i] = {n.x(), n.y(), n.z()};
-    source_row[i] = i;  // CGAL keeps the input order
+    source_row[i] = row;
   }
   const denoise::Rows rows = denoise::rows_in_input_order(raw, source_row, positions, normals);
   const bool has_normals = bilateral || !opt.normals_out.empty();
@@ -124,6 +146,8 @@ int main(int argc, char** argv) {
   if (bilateral) {
     params.emplace_back("iterations", iterations);
     params.emplace_back("sharpness_angle", sharpness);
+    params.emplace_back("orient_mst", orient == "mst" ? 1 : 0);
+    if (orient == "mst") params.emplace_back("unoriented", static_cast<double>(unoriented));
   }
   denoise::print_json("cgal", opt, raw.size(), seconds, more, rows.dropped, params);
   return 0;
