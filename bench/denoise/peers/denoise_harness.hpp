@@ -117,15 +117,18 @@ inline std::vector<Vec3> read_input(const Options& o) {
   return pts;
 }
 
-// Writes to PATH.tmp and renames it over PATH, so that a failed run leaves no
-// half-written output.
-inline void write_bin_atomic(const std::string& path, const std::vector<Vec3>& v) {
-  const std::string tmp = path + ".tmp";
-  harness::write_bin(tmp, v);
+// Writing goes to PATH.tmp, renamed over PATH once complete, so that a failed
+// run leaves no half-written file at PATH.
+inline void rename_over(const std::string& tmp, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
     harness::fail("cannot rename '" + tmp + "' to '" + path + "'");
   }
+}
+
+inline void write_bin_atomic(const std::string& path, const std::vector<Vec3>& v) {
+  harness::write_bin(path + ".tmp", v);
+  rename_over(path + ".tmp", path);
 }
 
 // One row per input row: positions/normals scattered by the library's
@@ -153,13 +156,15 @@ inline Rows rows_in_input_order(const std::vector<Vec3>& input, const std::vecto
   return r;
 }
 
-// Writes OUT.bin (and NORMALS.bin when asked and the tool has normals).
+// Writes OUT.bin (and NORMALS.bin when asked and the tool has normals): both
+// complete before either is renamed into place.
 inline void write_outputs(const Options& o, const Rows& rows, bool has_normals) {
-  write_bin_atomic(o.out, rows.positions);
-  if (!o.normals_out.empty()) {
-    if (!has_normals) harness::fail("method '" + o.method + "' gives no normals");
-    write_bin_atomic(o.normals_out, rows.normals);
-  }
+  const bool normals = !o.normals_out.empty();
+  if (normals && !has_normals) harness::fail("method '" + o.method + "' gives no normals");
+  harness::write_bin(o.out + ".tmp", rows.positions);
+  if (normals) harness::write_bin(o.normals_out + ".tmp", rows.normals);
+  rename_over(o.out + ".tmp", o.out);
+  if (normals) rename_over(o.normals_out + ".tmp", o.normals_out);
 }
 
 // The JSON result: {"tool","method","n","k","threads","seconds":[...],
