@@ -10,7 +10,8 @@
 #
 # Env: SHAPE (plane | sphere), N, NOISE (isotropic sigma per coordinate),
 # K (neighborhood size, the point included; default 16), THREADS (default 2,
-# pinned to cores 0..THREADS-1 with taskset). Builds bench/denoise/peers in
+# pinned to cores 0..THREADS-1 with taskset), REPEATS (timed runs per tool,
+# default 1). Builds bench/denoise/peers in
 # build-denoise-peers/ if needed. Prints, per tool, the score (RMS before and
 # after, largest displacement, RMS normal angle error in degrees) and the
 # harness's JSON line (seconds, peak RSS, dropped); exits 1 when a check fails.
@@ -22,6 +23,7 @@ n="${N:-100000}"
 noise="${NOISE:-0.003}"
 k="${K:-16}"
 t="${THREADS:-2}"
+repeats="${REPEATS:-1}"
 build="$root/build-denoise-peers"
 work="$build/selfcheck"
 
@@ -47,7 +49,7 @@ check() {
   local line score verdict=ok
   shift 3
   if ! line=$(OMP_NUM_THREADS="$t" taskset -c "0-$((t - 1))" "$build/$tool" "$method" "$input" --out "$out" \
-                --normals-out "$normals" --threads "$t" --k "$k" "$@"); then
+                --normals-out "$normals" --threads "$t" --k "$k" --repeats "$repeats" "$@"); then
     echo "$name: FAILED"; status=1; return
   fi
   score=$("$build/denoise_data" score "$shape" "$input" "$out" "$normals")
