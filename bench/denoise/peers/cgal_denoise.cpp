@@ -136,8 +136,7 @@ int main(int argc, char** argv) {
     source_row[i] = row;
   }
   const denoise::Rows rows = denoise::rows_in_input_order(raw, source_row, positions, normals);
-  const bool has_normals = bilateral || !opt.normals_out.empty();
-  denoise::write_outputs(opt, rows, has_normals);
+  denoise::write_outputs(opt, rows);
 
   std::vector<denoise::Timings> more;
   if (!normals_seconds.empty()) more.push_back({"normals_seconds", normals_seconds});

@@ -156,11 +156,10 @@ inline Rows rows_in_input_order(const std::vector<Vec3>& input, const std::vecto
   return r;
 }
 
-// Writes OUT.bin (and NORMALS.bin when asked and the tool has normals): both
-// complete before either is renamed into place.
-inline void write_outputs(const Options& o, const Rows& rows, bool has_normals) {
+// Writes OUT.bin (and NORMALS.bin when asked): both complete before either is
+// renamed into place.
+inline void write_outputs(const Options& o, const Rows& rows) {
   const bool normals = !o.normals_out.empty();
-  if (normals && !has_normals) harness::fail("method '" + o.method + "' gives no normals");
   harness::write_bin(o.out + ".tmp", rows.positions);
   if (normals) harness::write_bin(o.normals_out + ".tmp", rows.normals);
   rename_over(o.out + ".tmp", o.out);

@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     source_row[j] = static_cast<std::size_t>(source_rows.indices[j]);
   }
   const denoise::Rows rows = denoise::rows_in_input_order(raw, source_row, positions, normals);
-  denoise::write_outputs(opt, rows, /*has_normals=*/true);
+  denoise::write_outputs(opt, rows);
   denoise::print_json("pcl", opt, raw.size(), seconds, {}, rows.dropped,
                       {{"radius", radius}, {"polynomial_order", 2}});
   return 0;
