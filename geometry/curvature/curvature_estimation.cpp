@@ -364,9 +364,7 @@ Kernel defaultKernel(CurvatureMethod method) {
 CurvatureEstimates estimateCurvature(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,
                                      const CurvatureOptions& options, const ProgressFn& progress) {
   const std::size_t n = points.size();
-  if (neighbors.size() != n)
-    throw std::invalid_argument("curvature: the neighbor lists are for " + std::to_string(neighbors.size()) +
-                                " points, the cloud has " + std::to_string(n));
+  checkNeighborLists("curvature", neighbors, n);
   if (!normals.empty() && normals.size() != n)
     throw std::invalid_argument("curvature: " + std::to_string(normals.size()) + " normals for " +
                                 std::to_string(n) + " points");
@@ -388,13 +386,6 @@ CurvatureEstimates estimateCurvature(Positions points, std::span<const Vec3> nor
     throw std::invalid_argument("curvature: the jet degree must be 1 to 4, got " + std::to_string(options.degree));
   if (options.method == CurvatureMethod::waveJets && options.degree < 2)
     throw std::invalid_argument("curvature: WaveJets reads order-2 coefficients: its degree must be 2 to 4");
-  ProgressBatch checking(progress);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (Index j : neighbors.of(i))
-      if (j >= n) throw std::invalid_argument("curvature: neighbor index " + std::to_string(j) + " out of range");
-    checking.step();
-  }
-  checking.finish();
 
   CurvatureEstimates out;
   out.normal.resize(n);

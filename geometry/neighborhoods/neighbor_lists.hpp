@@ -3,6 +3,7 @@
 #pragma once
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "pcflow/geometry/types.hpp"
@@ -27,5 +28,12 @@ struct NeighborLists {
     return std::span<const Index>(indices).subspan(offsets[i], offsets[i + 1] - offsets[i]);
   }
 };
+
+// The checks every per-point fit over neighbor lists makes first; each
+// throws std::invalid_argument with a message that starts with `who`.
+// One list for each of `points` points, consistent offsets, every index in range.
+void checkNeighborLists(std::string_view who, const NeighborLists& lists, std::size_t points);
+// At least `minPoints` points, all finite.
+void checkFinitePoints(std::string_view who, Positions points, std::size_t minPoints);
 
 }  // namespace pcflow

@@ -17,21 +17,7 @@ void checkInputs(Positions points, const NeighborLists& neighbors, const PcaFram
     throw std::invalid_argument("PCA frames: the radius must be 0 (each neighborhood's own) or a "
                                 "positive finite number, got " +
                                 std::to_string(options.radius));
-  const std::size_t n = points.size();
-  if (neighbors.size() != n)
-    throw std::invalid_argument("PCA frames: the neighbor lists are for " +
-                                std::to_string(neighbors.size()) + " points, the cloud has " +
-                                std::to_string(n));
-  if (n == 0) return;
-  if (neighbors.offsets.front() != 0 || neighbors.offsets.back() != neighbors.indices.size() ||
-      !std::is_sorted(neighbors.offsets.begin(), neighbors.offsets.end()))
-    throw std::invalid_argument("PCA frames: malformed neighbor lists (offsets)");
-  const auto bad = std::find_if(neighbors.indices.begin(), neighbors.indices.end(),
-                                [n](Index j) { return j >= n; });
-  if (bad != neighbors.indices.end())
-    throw std::invalid_argument("PCA frames: neighbor index " + std::to_string(*bad) +
-                                " is out of range for a cloud of " + std::to_string(n) +
-                                " points");
+  checkNeighborLists("PCA frames", neighbors, points.size());
 }
 
 }  // namespace

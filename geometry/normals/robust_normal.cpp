@@ -209,25 +209,8 @@ void checkRobustInputs(const char* who, Positions points, const NeighborLists& n
     throw std::invalid_argument(prefix + "sigma_g must be a positive finite length, got " + std::to_string(sigmaG));
   if (!(sigmaW > 0) || !std::isfinite(sigmaW))
     throw std::invalid_argument(prefix + "sigma_w must be a positive finite length, got " + std::to_string(sigmaW));
-  const std::size_t n = points.size();
-  if (n < 3)
-    throw std::invalid_argument(prefix + "a cloud of " + std::to_string(n) +
-                                " points has no planes to fit: at least 3 are needed");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!points[i].allFinite())
-      throw std::invalid_argument(prefix + "point " + std::to_string(i) +
-                                  " has a non-finite coordinate; remove such points first");
-  if (neighbors.size() != n)
-    throw std::invalid_argument(prefix + "the neighbor lists are for " + std::to_string(neighbors.size()) +
-                                " points, the cloud has " + std::to_string(n));
-  if (neighbors.offsets.front() != 0 || neighbors.offsets.back() != neighbors.indices.size() ||
-      !std::is_sorted(neighbors.offsets.begin(), neighbors.offsets.end()))
-    throw std::invalid_argument(prefix + "malformed neighbor lists (offsets)");
-  const auto bad =
-      std::find_if(neighbors.indices.begin(), neighbors.indices.end(), [n](Index j) { return j >= n; });
-  if (bad != neighbors.indices.end())
-    throw std::invalid_argument(prefix + "neighbor index " + std::to_string(*bad) +
-                                " is out of range for a cloud of " + std::to_string(n) + " points");
+  checkFinitePoints(who, points, 3);
+  checkNeighborLists(who, neighbors, points.size());
 }
 
 RobustNormals robustNormals(Positions points, const NeighborLists& neighbors, const RobustNormalOptions& options,

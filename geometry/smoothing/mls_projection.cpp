@@ -269,22 +269,8 @@ void checkOptions(const MlsProjectionOptions& options) {
 
 void checkCloud(Positions points, const NeighborLists& neighbors, std::span<const Vec3> orientation) {
   const std::size_t n = points.size();
-  if (n < 3)
-    throw std::invalid_argument("MLS projection: the cloud has " + std::to_string(n) +
-                                " points; a surface needs at least 3");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!points[i].allFinite())
-      throw std::invalid_argument("MLS projection: point " + std::to_string(i) + " is not finite");
-  if (neighbors.size() != n)
-    throw std::invalid_argument("MLS projection: the neighbor lists are for " + std::to_string(neighbors.size()) +
-                                " points, the cloud has " + std::to_string(n));
-  if (neighbors.offsets.front() != 0 || neighbors.offsets.back() != neighbors.indices.size() ||
-      !std::is_sorted(neighbors.offsets.begin(), neighbors.offsets.end()))
-    throw std::invalid_argument("MLS projection: malformed neighbor lists (offsets)");
-  const auto bad = std::find_if(neighbors.indices.begin(), neighbors.indices.end(), [n](Index j) { return j >= n; });
-  if (bad != neighbors.indices.end())
-    throw std::invalid_argument("MLS projection: neighbor index " + std::to_string(*bad) +
-                                " is out of range for a cloud of " + std::to_string(n) + " points");
+  checkFinitePoints("MLS projection", points, 3);
+  checkNeighborLists("MLS projection", neighbors, n);
   if (!orientation.empty() && orientation.size() != n)
     throw std::invalid_argument("MLS projection: " + std::to_string(orientation.size()) +
                                 " orientation normals for a cloud of " + std::to_string(n) + " points");

@@ -181,7 +181,7 @@ nodes:
   const auto nan = runtime.run(loaded, {.useCache = false,
                                         .bindings = {{"cloud", Value::of(withNan)}, {"knn", Value::of(lists)}}});
   CHECK_FALSE(nan.ok());
-  CHECK_THAT(nan.error(), Catch::Contains("point 2 is not finite"));
+  CHECK_THAT(nan.error(), Catch::Contains("point 2 has a non-finite coordinate"));
   CHECK_FALSE(std::filesystem::exists(written));
   CHECK(dir.entries().empty());
 }

@@ -153,7 +153,7 @@ nodes:
   balls: { type: RadiusGraph, in: { points: line }, params: { radius: 5 } }
   denoised: { type: RobustDenoise, in: { points: line, neighbors: balls }, params: { sigma_g: 1, sigma_w: 2, tolerance: 0.001 } }
 )" + sink("denoised"));
-    CHECK_THAT(error, Catch::Contains("a cloud of 2 points has no planes to fit: at least 3 are needed"));
+    CHECK_THAT(error, Catch::Contains("a cloud of 2 points has too few: at least 3 are needed"));
   }
   SECTION("NaN positions") {
     // KNN and RadiusGraph refuse NaN themselves; a host can bind both values

@@ -376,7 +376,7 @@ TEST_CASE("MLS projection rejects bad input with a message that says what is wro
   CHECK_THROWS_WITH(mlsProject(two, knnAll(two, {.k = 1})), Catch::Contains("at least 3"));
   std::vector<Vec3> withNan = points;
   withNan[42].y() = std::nan("");
-  CHECK_THROWS_WITH(mlsProject(withNan, neighbors), Catch::Contains("point 42 is not finite"));
+  CHECK_THROWS_WITH(mlsProject(withNan, neighbors), Catch::Contains("point 42 has a non-finite coordinate"));
 
   const std::vector<Vec3> fewer(points.begin(), points.begin() + 50);
   CHECK_THROWS_WITH(mlsProject(fewer, neighbors), Catch::Contains("neighbor lists are for 100 points"));
