@@ -127,17 +127,17 @@ PointCloud PointCloud::withPositions(std::vector<Vec3> positions) const {
                                 " rows; the cloud has " + std::to_string(size()) + " points");
   PointCloud result = *this;
   result.positions_ = std::make_shared<const std::vector<Vec3>>(std::move(positions));
-  result.positionsDigest_ = std::make_shared<PositionsDigest>();
+  result.positionsMemo_ = std::make_shared<PositionsMemo>();
   return result;
 }
 
 Digest PointCloud::positionsDigest() const {
-  std::call_once(positionsDigest_->computed, [this] {
+  std::call_once(positionsMemo_->computed, [this] {
     Hasher hasher;
     hasher.text("positions").array(std::span<const Vec3>(*positions_));
-    positionsDigest_->value = hasher.finish();
+    positionsMemo_->value = hasher.finish();
   });
-  return positionsDigest_->value;
+  return positionsMemo_->value;
 }
 
 // ---- TypeInfo -------------------------------------------------------------

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <typeinfo>
+#include <utility>
 #include <vector>
 
 #include "pcflow/geometry/column_values.hpp"
@@ -87,6 +89,20 @@ class PointCloud {
   // positions, so every cloud sharing them (a cloud with a column added)
   // answers again for free. Thread-safe.
   Digest positionsDigest() const;
+  // Data derived from the positions alone (their k-d tree: nodes/cloud_measures),
+  // made by `make` the first time a cloud sharing these positions asks, and
+  // kept while one of them lives. One slot per type T; thread-safe (`make`
+  // runs under the slot's lock, so concurrent askers wait for one build).
+  template <class T, class Make>
+  std::shared_ptr<const T> derivedFromPositions(Make&& make) const {
+    PositionsMemo& memo = *positionsMemo_;
+    std::lock_guard lock(memo.derivedMutex);
+    for (const auto& [type, value] : memo.derived)
+      if (type == &typeid(T)) return std::static_pointer_cast<const T>(value);
+    std::shared_ptr<const T> value = make();
+    memo.derived.emplace_back(&typeid(T), value);
+    return value;
+  }
 
   // Columns, sorted by name.
   const std::vector<Column>& columns() const { return columns_; }
@@ -105,13 +121,16 @@ class PointCloud {
   PointCloud withPositions(std::vector<Vec3> positions) const;
 
  private:
-  struct PositionsDigest {
+  // What is known of the positions, shared by every cloud sharing them.
+  struct PositionsMemo {
     std::once_flag computed;
     Digest value;
+    std::mutex derivedMutex;
+    std::vector<std::pair<const std::type_info*, std::shared_ptr<const void>>> derived;
   };
   std::shared_ptr<const std::vector<Vec3>> positions_;
   // always set, and replaced together with positions_
-  std::shared_ptr<PositionsDigest> positionsDigest_ = std::make_shared<PositionsDigest>();
+  std::shared_ptr<PositionsMemo> positionsMemo_ = std::make_shared<PositionsMemo>();
   std::vector<Column> columns_;
 };
 

@@ -79,4 +79,25 @@ double cloudDiagonal(const PointCloud& cloud) {
 
 std::size_t cloudMeasuresComputed() { return memo().computed(); }
 
+namespace {
+std::atomic<std::size_t> treesBuilt{0};
+// A tree with the positions it borrows, so that neither outlives the other.
+struct HeldTree {
+  std::shared_ptr<const std::vector<Vec3>> positions;
+  KdTree tree;
+};
+}  // namespace
+
+std::shared_ptr<const KdTree> cloudTree(const PointCloud& cloud, const ProgressFn& progress) {
+  const auto held = cloud.derivedFromPositions<HeldTree>([&] {
+    auto built = std::make_shared<const HeldTree>(
+        HeldTree{cloud.sharedPositions(), KdTree(*cloud.sharedPositions(), KdTree::defaultLeafSize, progress)});
+    treesBuilt.fetch_add(1);
+    return built;
+  });
+  return std::shared_ptr<const KdTree>(held, &held->tree);
+}
+
+std::size_t cloudTreesBuilt() { return treesBuilt.load(); }
+
 }  // namespace pcflow::nodes

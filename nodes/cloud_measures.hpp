@@ -2,7 +2,16 @@
 // and `N diagonal` lengths, computed once per set of positions: memoised by
 // the positions' digest, so the nodes of a pipeline (and AddNoise's two
 // lengths) that measure the same cloud pay for one spacing estimate.
+//
+// The cloud's k-d tree is built once per positions buffer and shared by the
+// nodes that search the cloud (KNN, RadiusGraph, CurvatureEstimator's
+// balls): kept with the positions (PointCloud::derivedFromPositions), so it
+// lives exactly as long as a cloud using them, where a memo by digest would
+// keep a dead cloud's positions and tree alive.
 #pragma once
+#include <memory>
+
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 
 namespace pcflow::nodes {
@@ -12,5 +21,9 @@ double cloudDiagonal(const PointCloud& cloud);  // boundingBoxDiagonal (geometry
 // How many measures were computed rather than remembered, since the process
 // started: what the tests of the memo count.
 std::size_t cloudMeasuresComputed();
+// The tree over the cloud's positions; `progress` reports its build when
+// this call is the one that builds it.
+std::shared_ptr<const KdTree> cloudTree(const PointCloud& cloud, const ProgressFn& progress = {});
+std::size_t cloudTreesBuilt();  // since the process started, for the tests
 
 }  // namespace pcflow::nodes

@@ -5,6 +5,7 @@
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/cloud_measures.hpp"
 #include "pcflow/nodes/fit_columns.hpp"
 #include "pcflow/nodes/lengths.hpp"
 #include "pcflow/nodes/neighbor_check.hpp"
@@ -90,7 +91,8 @@ static void runCurvatureEstimator(NodeContext& context) {
     if (options.radius == 0)
       throw std::runtime_error("without a `neighbors` input the neighborhoods are balls of `radius`: set radius "
                                "(a length, or `N spacing`), or wire KNN or RadiusGraph into `neighbors`");
-    balls = radiusAll(cloud.positions(), options.radius, 0, true, context.progress(cloud.size(), 0, 0.5));
+    const ProgressFn progress = context.progress(cloud.size(), 0, 0.5);
+    balls = radiusAll(*cloudTree(cloud, progress), options.radius, 0, true, progress);
   }
   const NeighborLists& neighbors =
       context.has("neighbors") ? static_cast<const NeighborLists&>(neighborsOf(context, cloud)) : balls;

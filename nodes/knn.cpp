@@ -3,6 +3,7 @@
 
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/nodes/cloud_measures.hpp"
 #include "pcflow/nodes/node_list.hpp"
 
 namespace pcflow::nodes {
@@ -24,8 +25,8 @@ static void runKnn(NodeContext& context) {
   KnnOptions options;
   options.k = context.count("k");
   options.includeSelf = context.boolean("include_self");
-  context.set("neighbors", Neighbors{knnAll(cloud.positions(), options, context.progress(cloud.size())),
-                                     cloud.positionsDigest()});
+  const ProgressFn progress = context.progress(cloud.size());
+  context.set("neighbors", Neighbors{knnAll(*cloudTree(cloud, progress), options, progress), cloud.positionsDigest()});
 }
 
 void addKnn(Registry& registry) { registry.add(knnSpec(), runKnn); }

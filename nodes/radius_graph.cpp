@@ -47,12 +47,14 @@ static void runRadiusGraph(NodeContext& context) {
   });
   const std::size_t maxNeighbors = context.count("max_neighbors");
   const bool includeSelf = context.boolean("include_self");
+  const ProgressFn progress = context.progress(cloud.size());
+  const std::shared_ptr<const KdTree> tree = cloudTree(cloud, progress);
   NeighborLists lists =
       context.text("mode") == "grown"
-          ? grownAll(cloud.positions(),
+          ? grownAll(*tree,
                      {.radius = radius, .kSeed = context.count("k_seed"), .maxNeighbors = maxNeighbors, .includeSelf = includeSelf},
-                     context.progress(cloud.size()))
-          : radiusAll(cloud.positions(), radius, maxNeighbors, includeSelf, context.progress(cloud.size()));
+                     progress)
+          : radiusAll(*tree, radius, maxNeighbors, includeSelf, progress);
   std::size_t total = 0;
   for (std::size_t i = 0; i < lists.size(); ++i) total += lists.of(i).size();
   if (!cloud.empty()) {

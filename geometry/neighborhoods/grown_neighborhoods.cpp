@@ -12,12 +12,22 @@
 
 namespace pcflow {
 
-NeighborLists grownAll(Positions points, const GrownOptions& options, const ProgressFn& progress) {
+static void checkGrown(const GrownOptions& options) {
   if (!(options.radius > 0) || !std::isfinite(options.radius))
     throw std::invalid_argument("grown neighborhoods: the radius must be positive and finite, got " +
                                 std::to_string(options.radius));
+}
+
+NeighborLists grownAll(Positions points, const GrownOptions& options, const ProgressFn& progress) {
+  checkGrown(options);
+  return grownAll(KdTree(points, KdTree::defaultLeafSize, progress), options, progress);
+}
+
+NeighborLists grownAll(const KdTree& tree, const GrownOptions& options, const ProgressFn& progress) {
+  checkGrown(options);
+  const Positions points = tree.points();
   const std::size_t n = points.size();
-  const NeighborLists steps = knnAll(points, {.k = options.kSeed, .includeSelf = false});
+  const NeighborLists steps = knnAll(tree, {.k = options.kSeed, .includeSelf = false});
   const double sqRadius = options.radius * options.radius;
 
   std::vector<std::vector<std::pair<double, Index>>> lists(n);

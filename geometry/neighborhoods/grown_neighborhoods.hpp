@@ -30,5 +30,8 @@ struct GrownOptions {
 // std::invalid_argument for a radius that is not positive and finite, kSeed
 // 0 or not smaller than the cloud, or a non-finite point.
 NeighborLists grownAll(Positions points, const GrownOptions& options, const ProgressFn& progress = {});
+// The same on a tree already built over the points.
+class KdTree;
+NeighborLists grownAll(const KdTree& tree, const GrownOptions& options, const ProgressFn& progress = {});
 
 }  // namespace pcflow

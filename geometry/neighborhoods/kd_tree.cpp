@@ -293,16 +293,24 @@ void KdTree::radius(const Vec3& query, double radius, std::vector<Index>& outIdx
   }
 }
 
-NeighborLists knnAll(Positions points, const KnnOptions& options, const ProgressFn& progress) {
-  const std::size_t n = points.size();
-  const std::size_t k = options.k;
+// k neighbors besides the point need k + 1 points (in both includeSelf
+// modes, so that switching it never changes which clouds are accepted).
+static void checkK(std::size_t k, std::size_t n) {
   if (k == 0) throw std::invalid_argument("KNN: k must be at least 1");
   if (k >= n)
-    throw std::invalid_argument("k = " + std::to_string(k) + " needs at least " +
-                                std::to_string(k + 1) +
-                                " points (k neighbors plus the point itself); the cloud has " +
-                                std::to_string(n));
-  const KdTree tree(points, KdTree::defaultLeafSize, progress);
+    throw std::invalid_argument("k = " + std::to_string(k) + " needs at least " + std::to_string(k + 1) +
+                                " points (k neighbors plus the point itself); the cloud has " + std::to_string(n));
+}
+
+NeighborLists knnAll(Positions points, const KnnOptions& options, const ProgressFn& progress) {
+  checkK(options.k, points.size());  // before the tree is built
+  return knnAll(KdTree(points, KdTree::defaultLeafSize, progress), options, progress);
+}
+
+NeighborLists knnAll(const KdTree& tree, const KnnOptions& options, const ProgressFn& progress) {
+  const std::size_t n = tree.size();
+  const std::size_t k = options.k;
+  checkK(k, n);
   const KdTree::Impl& impl = *tree.impl_;
   NeighborLists lists;
   resizeChecked(lists.offsets, n + 1, progress);
@@ -326,9 +334,14 @@ NeighborLists knnAll(Positions points, const KnnOptions& options, const Progress
 NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbors,
                         bool includeSelf, const ProgressFn& progress) {
   checkRadius(radius);
+  return radiusAll(KdTree(points, KdTree::defaultLeafSize, progress), radius, maxNeighbors, includeSelf, progress);
+}
+
+NeighborLists radiusAll(const KdTree& tree, double radius, std::size_t maxNeighbors, bool includeSelf,
+                        const ProgressFn& progress) {
+  checkRadius(radius);
   const double sqRadius = radius * radius;
-  const std::size_t n = points.size();
-  const KdTree tree(points, KdTree::defaultLeafSize, progress);
+  const std::size_t n = tree.size();
   const KdTree::Impl& impl = *tree.impl_;
   const std::span<const Index> order = tree.leafOrder();
 

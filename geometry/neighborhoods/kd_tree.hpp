@@ -44,6 +44,13 @@ NeighborLists knnAll(Positions points, const KnnOptions& options, const Progress
 NeighborLists radiusAll(Positions points, double radius, std::size_t maxNeighbors = 0,
                         bool includeSelf = true, const ProgressFn& progress = {});
 
+class KdTree;
+// The same on a tree already built over the points (a cloud's tree, shared
+// by the nodes that search it): identical lists, without building another.
+NeighborLists knnAll(const KdTree& tree, const KnnOptions& options, const ProgressFn& progress = {});
+NeighborLists radiusAll(const KdTree& tree, double radius, std::size_t maxNeighbors = 0, bool includeSelf = true,
+                        const ProgressFn& progress = {});
+
 class KdTree {
  public:
   // "No point": the default for the `excluded` arguments.
@@ -98,8 +105,8 @@ class KdTree {
 
  private:
   struct Impl;
-  friend NeighborLists knnAll(Positions, const KnnOptions&, const ProgressFn&);
-  friend NeighborLists radiusAll(Positions, double, std::size_t, bool, const ProgressFn&);
+  friend NeighborLists knnAll(const KdTree&, const KnnOptions&, const ProgressFn&);
+  friend NeighborLists radiusAll(const KdTree&, double, std::size_t, bool, const ProgressFn&);
   std::unique_ptr<Impl> impl_;
 };
 
