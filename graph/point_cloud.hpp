@@ -90,15 +90,21 @@ class PointCloud {
   // answers again for free. Thread-safe.
   Digest positionsDigest() const;
   // Data derived from the positions alone (their k-d tree: nodes/cloud_measures),
-  // made by `make` the first time a cloud sharing these positions asks, and
-  // kept while one of them lives. One slot per type T; thread-safe (`make`
-  // runs under the slot's lock, so concurrent askers wait for one build).
+  // made by `make` when a cloud sharing these positions asks and none is in
+  // use; shared, never kept: it goes when its last user lets it go. One slot
+  // per type T; thread-safe (`make` runs under the slot's lock, so
+  // concurrent askers wait for one build).
   template <class T, class Make>
   std::shared_ptr<const T> derivedFromPositions(Make&& make) const {
     PositionsMemo& memo = *positionsMemo_;
     std::lock_guard lock(memo.derivedMutex);
-    for (const auto& [type, value] : memo.derived)
-      if (type == &typeid(T)) return std::static_pointer_cast<const T>(value);
+    for (auto& [type, held] : memo.derived)
+      if (type == &typeid(T)) {
+        if (auto value = held.lock()) return std::static_pointer_cast<const T>(value);
+        std::shared_ptr<const T> value = make();
+        held = value;
+        return value;
+      }
     std::shared_ptr<const T> value = make();
     memo.derived.emplace_back(&typeid(T), value);
     return value;
@@ -126,7 +132,7 @@ class PointCloud {
     std::once_flag computed;
     Digest value;
     std::mutex derivedMutex;
-    std::vector<std::pair<const std::type_info*, std::shared_ptr<const void>>> derived;
+    std::vector<std::pair<const std::type_info*, std::weak_ptr<const void>>> derived;
   };
   std::shared_ptr<const std::vector<Vec3>> positions_;
   // always set, and replaced together with positions_

@@ -3,11 +3,13 @@
 // the positions' digest, so the nodes of a pipeline (and AddNoise's two
 // lengths) that measure the same cloud pay for one spacing estimate.
 //
-// The cloud's k-d tree is built once per positions buffer and shared by the
-// nodes that search the cloud (KNN, RadiusGraph, CurvatureEstimator's
-// balls): kept with the positions (PointCloud::derivedFromPositions), so it
-// lives exactly as long as a cloud using them, where a memo by digest would
-// keep a dead cloud's positions and tree alive.
+// The cloud's k-d tree is shared by the nodes that search the cloud at the
+// same time (KNN, RadiusGraph, CurvatureEstimator's balls, which the
+// scheduler runs side by side), through the positions buffer
+// (PointCloud::derivedFromPositions), and not kept once they are done:
+// keeping it cost 36 MiB (its leaf-ordered copy of the points and its index,
+// 31 bytes a point) of the 1M demo's 264 MiB peak, to save a 0.4 s build that
+// no shipped pipeline repeats.
 #pragma once
 #include <memory>
 
@@ -21,8 +23,8 @@ double cloudDiagonal(const PointCloud& cloud);  // boundingBoxDiagonal (geometry
 // How many measures were computed rather than remembered, since the process
 // started: what the tests of the memo count.
 std::size_t cloudMeasuresComputed();
-// The tree over the cloud's positions; `progress` reports its build when
-// this call is the one that builds it.
+// The tree over the cloud's positions, the one in use if another node holds
+// it; `progress` reports its build when this call is the one that builds it.
 std::shared_ptr<const KdTree> cloudTree(const PointCloud& cloud, const ProgressFn& progress = {});
 std::size_t cloudTreesBuilt();  // since the process started, for the tests
 
