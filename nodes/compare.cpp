@@ -150,10 +150,10 @@ static NodeSpec compareSpec() {
       .param(Param::text("distance").optional().doc(
           "a column of the estimate holding each point's distance to the true surface (SurfaceDistance's "
           "`surface_distance`): rows `rms` and `max` of its absolute values"))
-      .param(Param::length("near_edges").optional().doc(
+      .param(Param::length("near_edges").optional().above(0).doc(
           "also score every row over the points whose `truth.edge_distance` (in the truth) is below this length, "
           "as metric `<metric>_near_edges`; `N spacing` is the truth cloud's spacing"))
-      .param(Param::length("moved_beyond").optional().doc(
+      .param(Param::length("moved_beyond").optional().above(0).doc(
           "count the points whose `displacement` (in the estimate, as the denoisers write it) is longer than "
           "this length: row `displacement`, metric `moved_beyond`, the count as value; `N spacing` is the truth "
           "cloud's spacing"))

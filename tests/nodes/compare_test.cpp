@@ -234,3 +234,15 @@ TEST_CASE("Compare: the denoiser rows name what they miss", "[nodes]") {
   CHECK_THAT(compare(estimate, truth, ", params: { moved_beyond: 0.1 }").error(),
              Catch::Contains("moved_beyond needs the column `displacement`"));
 }
+
+// Found by the hostile review of the denoisers: a zero or negative length
+// gave NaN rows (near_edges) or counted every point (moved_beyond).
+TEST_CASE("Compare: near_edges and moved_beyond must be positive lengths", "[nodes]") {
+  for (const std::string params : {"near_edges: 0", "near_edges: -1", "moved_beyond: -1 spacing", "moved_beyond: 0"}) {
+    INFO(params);
+    CHECK_THROWS_WITH(loadPipelineText("pcflow: 1\nnodes:\n  e: { type: Input }\n  t: { type: Input }\n"
+                                       "  c: { type: Compare, in: { estimate: e, truth: t }, params: { " + params + " } }\n",
+                                       test::testRegistry()),
+                      Catch::Contains(params.substr(0, params.find(':'))));
+  }
+}
