@@ -7,8 +7,9 @@
 // same time (KNN, RadiusGraph, CurvatureEstimator's balls, which the
 // scheduler runs side by side), through the positions buffer
 // (PointCloud::derivedFromPositions), and not kept once they are done:
-// keeping it cost 36 MiB (its leaf-ordered copy of the points and its index,
-// 31 bytes a point) of the 1M demo's 264 MiB peak, to save a 0.4 s build that
+// keeping it cost a measured 36 MiB of the 1M demo's 264 MiB peak (its
+// leaf-ordered copy of the points and its index are 28 bytes a point, the
+// nodes the rest), to save a 0.4 s build that
 // no shipped pipeline repeats.
 #pragma once
 #include <memory>

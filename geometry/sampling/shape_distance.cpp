@@ -73,19 +73,18 @@ ShapeFoot planeFoot(const SampleOptions& options, const Vec3& point) {
 // midpoint is an end, at most ~1100 times.
 constexpr int kMaxBisections = 1200;
 
-// The root s > -1 of (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 = 1 (Eberly's
-// GetRoot for the ellipse), g its value at s = 0.
-double ellipseRoot(double r0, double z0, double z1, double g) {
-  const double n0 = r0 * z0;
-  double s0 = z1 - 1, s1 = g < 0 ? 0 : std::hypot(n0, z1) - 1, s = 0;
+// The root of a function that decreases on [s0, s1], from above 0 to below:
+// bisected until the interval's midpoint is one of its ends.
+template <class Value>
+double bisectRoot(double s0, double s1, const Value& value) {
+  double s = 0;
   for (int i = 0; i < kMaxBisections; ++i) {
     s = 0.5 * (s0 + s1);
     if (s == s0 || s == s1) break;
-    const double ratio0 = n0 / (s + r0), ratio1 = z1 / (s + 1);
-    const double value = ratio0 * ratio0 + ratio1 * ratio1 - 1;
-    if (value > 0)
+    const double v = value(s);
+    if (v > 0)
       s0 = s;
-    else if (value < 0)
+    else if (v < 0)
       s1 = s;
     else
       break;
@@ -93,23 +92,23 @@ double ellipseRoot(double r0, double z0, double z1, double g) {
   return s;
 }
 
+// The root s > -1 of (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 = 1 (Eberly's
+// GetRoot for the ellipse), g its value at s = 0.
+double ellipseRoot(double r0, double z0, double z1, double g) {
+  const double n0 = r0 * z0;
+  return bisectRoot(z1 - 1, g < 0 ? 0 : std::hypot(n0, z1) - 1, [&](double s) {
+    const double ratio0 = n0 / (s + r0), ratio1 = z1 / (s + 1);
+    return ratio0 * ratio0 + ratio1 * ratio1 - 1;
+  });
+}
+
 // The same for the ellipsoid: (r0 z0/(s + r0))^2 + (r1 z1/(s + r1))^2 + (z2/(s + 1))^2 = 1.
 double ellipsoidRoot(double r0, double r1, double z0, double z1, double z2, double g) {
   const double n0 = r0 * z0, n1 = r1 * z1;
-  double s0 = z2 - 1, s1 = g < 0 ? 0 : std::hypot(n0, n1, z2) - 1, s = 0;
-  for (int i = 0; i < kMaxBisections; ++i) {
-    s = 0.5 * (s0 + s1);
-    if (s == s0 || s == s1) break;
+  return bisectRoot(z2 - 1, g < 0 ? 0 : std::hypot(n0, n1, z2) - 1, [&](double s) {
     const double ratio0 = n0 / (s + r0), ratio1 = n1 / (s + r1), ratio2 = z2 / (s + 1);
-    const double value = ratio0 * ratio0 + ratio1 * ratio1 + ratio2 * ratio2 - 1;
-    if (value > 0)
-      s0 = s;
-    else if (value < 0)
-      s1 = s;
-    else
-      break;
-  }
-  return s;
+    return ratio0 * ratio0 + ratio1 * ratio1 + ratio2 * ratio2 - 1;
+  });
 }
 
 // The closest point of the ellipse (x0/e0)^2 + (x1/e1)^2 = 1 to (y0, y1),
