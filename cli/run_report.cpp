@@ -34,8 +34,7 @@ void printExplain(const Pipeline& pipeline, const RunResult& result, std::ostrea
   Table table({"node", "type", "cache", "key", "time", "bytes", "notes"});
   std::size_t hits = 0;
   for (const auto& record : result.records()) {
-    std::string notes;
-    for (const auto& [key, value] : record.notes) notes += (notes.empty() ? "" : "; ") + key + " = " + value;
+    std::string notes = joinNotes(record);
     for (const auto& warning : record.warnings) notes += (notes.empty() ? "" : "; ") + ("warning: " + warning);
     hits += isCacheHit(record.outcome);
     table.addRow({record.id, record.type, std::string(outcomeName(record.outcome)), record.key.hex().substr(0, 12),

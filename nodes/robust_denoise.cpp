@@ -1,8 +1,11 @@
 // RobustDenoise: the robust smoothing operator Q(r) = r + t n of Mederos,
 // Velho and de Figueiredo (2003, Algorithm 3.1), or its first step,
-// Fleishman et al.'s bilateral filter.
+// Fleishman et al.'s bilateral filter, or (method mls) the MLS projection
+// with the same spatial weight, so that one pipeline compares all three.
+#include <cmath>
 #include <numeric>
 
+#include "pcflow/geometry/smoothing/mls_projection.hpp"
 #include "pcflow/geometry/smoothing/robust_denoise.hpp"
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
@@ -17,7 +20,7 @@ static NodeSpec robustDenoiseSpec() {
   return NodeSpec("RobustDenoise", "Feature-preserving denoising: each point moves along a robust normal to the "
                                    "plane most of its neighbors fit (Mederos et al. 2003, Algorithm 3.1)")
       .category("smoothing")
-      .version(1)
+      .version(2)
       .input("points", typeOf<PointCloud>())
       .input("neighbors", typeOf<Neighbors>(),
              {.doc = "built on `points`; the paper's: RadiusGraph with `mode: grown`, `k_seed: 8`, radius sigma_w"})
@@ -27,10 +30,12 @@ static NodeSpec robustDenoiseSpec() {
                .doc = "the moved points; `origin`: the input's `origin` if it has one, else each point's index; "
                       "`displacement`: the signed move along `normal` (unoriented, zero where undefined); status "
                       "0 stable / 1 unstable / 2 undefined (left where it was)"})
-      .param(Param::choice("method", {"mederos", "fleishman"}).def("mederos").doc(
+      .param(Param::choice("method", {"mederos", "fleishman", "mls"}).def("mederos").doc(
           "mederos: alternate the normal (Newton on the sphere) and the offset t (the fixed point of eq. 7) until "
           "t settles; fleishman: the robust normal, then one step of eq. 7 from t = 0, which is Fleishman et "
-          "al.'s bilateral filter"))
+          "al.'s bilateral filter; mls: MLSProject's projection (degree 2) with the kernel h = √2 σ_w, whose "
+          "weight exp(−d²/h²) is the spatial weight w above (sigma_g, tolerance and max_iterations do not "
+          "apply; one pass)"))
       .param(Param::length("sigma_g").def("1 spacing").above(0).doc(
           "σ_g of the Gaussian error norm: neighbors a few σ_g off the plane count as outliers, so smaller keeps "
           "finer features (the paper: h; 0.12 h for the sharp edges of CAD models)"))
@@ -53,9 +58,43 @@ static NodeSpec robustDenoiseSpec() {
            "stay where they are, with a warning that counts them.");
 }
 
+// The moved cloud with the node's columns, whichever method moved it.
+static PointCloud movedCloud(NodeContext& context, const PointCloud& cloud, std::vector<Vec3> position,
+                             std::vector<double> displacement, std::vector<Vec3> normal,
+                             const std::vector<FitStatus>& normalStatus) {
+  Column status = fitStatusColumn(context, "normal_status", normalStatus, "normals",
+                                  "too few or collinear neighbors: those points stayed where they were, their "
+                                  "normal is zero");
+  PointCloud moved = cloud.withPositions(std::move(position))
+                         .with(Column::scalars("displacement", std::move(displacement)))
+                         .with(Column::vectors("normal", std::move(normal)))
+                         .with(std::move(status));
+  if (!cloud.has("origin")) {
+    std::vector<std::int32_t> origin(cloud.size());
+    std::iota(origin.begin(), origin.end(), 0);
+    moved = moved.with(Column::typed("origin", 1, std::move(origin)));
+  }
+  return moved;
+}
+
+static void runMlsMethod(NodeContext& context, const PointCloud& cloud, const Neighbors& neighbors) {
+  if (context.integer("passes") != 1)
+    throw std::invalid_argument("passes: method mls runs one pass (MLS projection is not iterated); set passes: 1 "
+                                "or use method mederos or fleishman");
+  const MlsProjectionOptions options{.radius = std::sqrt(2.0) * resolveLength(context, "sigma_w", cloud), .degree = 2};
+  const std::span<const Vec3> orientation = cloud.has("normal") ? cloud.vectors("normal") : std::span<const Vec3>();
+  MlsProjection projected = mlsProject(cloud.positions(), neighbors, options, orientation, context.progress(cloud.size()));
+  if (projected.emptyNeighborhoods)
+    context.warn(std::to_string(projected.emptyNeighborhoods) + " of " + std::to_string(cloud.size()) +
+                 " points have no neighbors: left where they are");
+  context.set("points", movedCloud(context, cloud, std::move(projected.positions), std::move(projected.displacement),
+                                   std::move(projected.normal), projected.status));
+}
+
 static void runRobustDenoise(NodeContext& context) {
   const PointCloud& cloud = context.in<PointCloud>("points");
   const Neighbors& neighbors = neighborsOf(context, cloud);
+  if (context.text("method") == "mls") return runMlsMethod(context, cloud, neighbors);
   const RobustDenoiseOptions options{.method = parseDenoiseMethod(context.text("method")),
                                      .sigmaG = resolveLength(context, "sigma_g", cloud),
                                      .sigmaW = resolveLength(context, "sigma_w", cloud),
@@ -71,19 +110,8 @@ static void runRobustDenoise(NodeContext& context) {
       context.warn(std::to_string(result.unmoved[pass]) + " of " + std::to_string(cloud.size()) +
                    " points had too few or collinear neighbors in pass " + std::to_string(pass + 1) +
                    " and stayed where they were in it");
-  Column status = fitStatusColumn(context, "normal_status", result.status, "normals",
-                                  "too few or collinear neighbors: those points stayed where they were, their "
-                                  "normal is zero");
-  PointCloud moved = cloud.withPositions(std::move(result.position))
-                         .with(Column::scalars("displacement", std::move(result.displacement)))
-                         .with(Column::vectors("normal", std::move(result.normal)))
-                         .with(std::move(status));
-  if (!cloud.has("origin")) {
-    std::vector<std::int32_t> origin(cloud.size());
-    std::iota(origin.begin(), origin.end(), 0);
-    moved = moved.with(Column::typed("origin", 1, std::move(origin)));
-  }
-  context.set("points", std::move(moved));
+  context.set("points", movedCloud(context, cloud, std::move(result.position), std::move(result.displacement),
+                                   std::move(result.normal), result.status));
 }
 
 void addRobustDenoise(Registry& registry) { registry.add(robustDenoiseSpec(), runRobustDenoise); }

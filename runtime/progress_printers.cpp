@@ -79,6 +79,9 @@ void TerminalProgress::nodeFinished(const NodeRecord& record) {
   std::snprintf(text, sizeof text, "[%zu/%zu] %-14s %-14s %-17s %9s", finished_, total_, record.id.c_str(),
                 record.type.c_str(), outcomeName(record.outcome), formatSeconds(record.seconds).c_str());
   out_ << text << '\n';
+  // the lengths a node resolved (`2 spacing` -> 0.0013) and its other facts:
+  // what a user checks first when a default does not suit a scan
+  if (!record.notes.empty()) out_ << "        " << joinNotes(record) << '\n';
   if (!record.error.empty()) out_ << "        error: " << record.error << '\n';
   out_ << std::flush;
   lastDraw_ = {};
@@ -126,6 +129,7 @@ void JsonProgress::nodeFinished(const NodeRecord& record) {
                        {"seconds", record.seconds},
                        {"bytes", record.bytes},
                        {"key", record.key.hex()}};
+  for (const auto& [key, value] : record.notes) event["notes"][key] = value;
   if (!record.error.empty()) event["error"] = record.error;
   emit(event.dump());
 }

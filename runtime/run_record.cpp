@@ -20,4 +20,10 @@ bool isCacheHit(NodeOutcome outcome) {
   return outcome == NodeOutcome::memoryHit || outcome == NodeOutcome::diskHit;
 }
 
+std::string joinNotes(const NodeRecord& record) {
+  std::string line;
+  for (const auto& [key, value] : record.notes) line += (line.empty() ? "" : "; ") + key + " = " + value;
+  return line;
+}
+
 }  // namespace pcflow

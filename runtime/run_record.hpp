@@ -34,4 +34,7 @@ struct NodeRecord {
   std::string error;      // for failed nodes
 };
 
+// The notes as one line, "key = value; key = value" ("" when none).
+std::string joinNotes(const NodeRecord& record);
+
 }  // namespace pcflow

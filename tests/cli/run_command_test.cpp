@@ -225,3 +225,22 @@ TEST_CASE("Ctrl-C during a long serial node stops it within half a second", "[cl
     CHECK(result.exitAfterInterrupt->count() < 500);
   }
 }
+
+TEST_CASE("pcflow run prints the lengths each node resolved, on a cache hit too", "[cli]") {
+  // pipelines/denoise.yaml's promise: the spacing and the lengths its
+  // defaults resolved to, without --explain
+  pcflow::test::TempDir work;
+  const std::string cache = (work / "cache").string();
+  const std::vector<std::string> args{"run", std::string(PCFLOW_SOURCE_DIR) + "/pipelines/denoise.yaml", "--cache-dir",
+                                      cache, "--set",
+                                      "input=" + std::string(PCFLOW_SOURCE_DIR) + "/docs/examples/data/torus.xyz"};
+  for (const char* run : {"first", "cached"}) {
+    INFO(run);
+    const auto result = runCli(args, {.cwd = work.path()});
+    INFO(result.err);
+    REQUIRE(result.exitCode == 0);
+    CHECK_THAT(result.err, Catch::Matches("(.|\n)*RobustDenoise[^\n]*\n        spacing = [0-9.e-]+; sigma_g = [0-9.e-]+ "
+                                          "\\(1 spacing\\); sigma_w = [0-9.e-]+ \\(2 spacing\\)(.|\n)*"));
+  }
+  CHECK(std::filesystem::exists(work / "out/denoise/denoised.ply"));
+}

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -182,4 +183,33 @@ nodes:
   }
   CHECK_FALSE(std::filesystem::exists(out));
   CHECK(dir.entries().empty());
+}
+
+TEST_CASE("RobustDenoise: method mls is MLSProject with h = sqrt(2) sigma_w, degree 2", "[nodes][robust_denoise]") {
+  // the same spatial weight: exp(-d^2 / (2 sigma_w^2)) = exp(-d^2 / h^2)
+  const double sigmaW = 0.05;
+  char radius[32];
+  std::snprintf(radius, sizeof radius, "%.17g", std::sqrt(2.0) * sigmaW);
+  const auto result = test::runPipeline(denoisePipeline("method: mls, sigma_w: 0.05") +
+                                        "  mls: { type: MLSProject, in: { points: noisy, neighbors: grown }, params: "
+                                        "{ radius: " + radius + ", degree: 2 } }\n");
+  const auto& denoised = result.output("denoised").as<PointCloud>();
+  const auto& mls = result.output("mls").as<PointCloud>();
+  REQUIRE(denoised.size() == mls.size());
+  CHECK(std::memcmp(denoised.positions().data(), mls.positions().data(), mls.size() * sizeof(Vec3)) == 0);
+  CHECK(std::memcmp(denoised.scalars("displacement").data(), mls.scalars("displacement").data(),
+                    mls.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(denoised.vectors("normal").data(), mls.vectors("normal").data(), mls.size() * sizeof(Vec3)) == 0);
+  const auto status = denoised.column("normal_status").as<std::uint8_t>();
+  const auto mlsStatus = mls.column("mls_status").as<std::uint8_t>();
+  CHECK(std::equal(status.begin(), status.end(), mlsStatus.begin()));
+  // a quadric fitted to the ~12 points of a 2-spacing neighborhood: RMS
+  // distance 0.0049 -> 0.0030 (mederos: 0.0018)
+  const auto& noisy = result.output("noisy").as<PointCloud>();
+  CHECK(sphereRms(denoised.positions()) < 0.7 * sphereRms(noisy.positions()));
+}
+
+TEST_CASE("RobustDenoise: method mls with passes other than 1 is refused", "[nodes][robust_denoise]") {
+  CHECK_THAT(test::runError(denoisePipeline("method: mls, passes: 2")),
+             Catch::Contains("passes: method mls runs one pass"));
 }

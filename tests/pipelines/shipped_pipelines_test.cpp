@@ -1,7 +1,9 @@
 // Every pipeline shipped in pipelines/ is snapshot-checked: it loads, runs,
 // and what its sinks receive matches tests/snapshots/<pipeline>/ within the
 // recorded tolerances. Pipelines with a `data` parameter read
-// ../shared/data and skip when it is absent.
+// ../shared/data and skip when it is absent; so do those run on a scan from
+// there (`input` set to a file of ../shared/data), whose snapshots of other
+// scans than the default's are kept in tests/snapshots/<scan>/<pipeline>/.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -23,15 +25,17 @@ std::vector<std::filesystem::path> shippedPipelines() {
   return files;
 }
 
-void checkShipped(const std::string& stem) {
+// `scan`: a file of ../shared/data given as the pipeline's `input`;
+// `snapshotFolder`: below tests/snapshots, where this run's snapshots are.
+void checkShipped(const std::string& stem, const std::string& scan = "", const std::string& snapshotFolder = "",
+                  std::vector<std::string> overrides = {}) {
   Registry registry;
   registerBuiltinNodes(registry);
   const auto file = std::filesystem::path(PCFLOW_SOURCE_DIR) / "pipelines" / (stem + ".yaml");
-  std::vector<std::string> overrides;
   const std::string text = [&] { std::ifstream in(file); std::stringstream s; s << in.rdbuf(); return s.str(); }();
-  if (text.find("${data}") != std::string::npos) {
+  if (text.find("${data}") != std::string::npos || !scan.empty()) {
     PCFLOW_REQUIRE_DATA(data);
-    overrides.push_back("data=" + data.string());
+    overrides.push_back(scan.empty() ? "data=" + data.string() : "input=" + (data / scan).string());
   }
   const Pipeline pipeline = loadPipelineFile(file, registry, {.overrides = overrides});
   Runtime runtime(registry);
@@ -41,7 +45,7 @@ void checkShipped(const std::string& stem) {
   INFO(result.error());
   REQUIRE(result.ok());
   SnapshotOptions snapshots;
-  snapshots.dir = std::filesystem::path(PCFLOW_SOURCE_DIR) / "tests/snapshots";
+  snapshots.dir = std::filesystem::path(PCFLOW_SOURCE_DIR) / "tests/snapshots" / snapshotFolder;
   const auto verdicts = checkSnapshots(pipeline, result, registry, snapshots);
   CHECK_FALSE(verdicts.empty());
   for (const auto& verdict : verdicts) {
@@ -56,8 +60,8 @@ void checkShipped(const std::string& stem) {
 TEST_CASE("every shipped pipeline has a snapshot test below", "[pipelines]") {
   std::vector<std::string> stems;
   for (const auto& file : shippedPipelines()) stems.push_back(file.stem().string());
-  CHECK(stems == std::vector<std::string>{"bunny-curvature", "bunny-normals", "curvature-benchmark", "demo", "normals",
-                                          "orient-scale-space"});
+  CHECK(stems == std::vector<std::string>{"bunny-curvature", "bunny-normals", "curvature-benchmark", "demo", "denoise",
+                                          "normals", "orient-scale-space"});
 }
 
 TEST_CASE("pipeline demo matches its snapshots", "[pipelines]") { checkShipped("demo"); }
@@ -71,3 +75,14 @@ TEST_CASE("pipeline curvature-benchmark matches its snapshots", "[pipelines]") {
 TEST_CASE("pipeline normals matches its snapshots", "[pipelines]") { checkShipped("normals"); }
 
 TEST_CASE("pipeline orient-scale-space matches its snapshots", "[pipelines]") { checkShipped("orient-scale-space"); }
+
+TEST_CASE("pipeline denoise matches its snapshots on bun000", "[pipelines]") { checkShipped("denoise", "bun000.ply"); }
+
+TEST_CASE("pipeline denoise matches its snapshots on room_scan1", "[pipelines]") {
+  checkShipped("denoise", "room_scan1.pcd", "denoise-variants/room_scan1");
+}
+
+TEST_CASE("pipeline denoise matches its snapshots with method fleishman and mls", "[pipelines]") {
+  checkShipped("denoise", "bun000.ply", "denoise-variants/fleishman", {"method=fleishman"});
+  checkShipped("denoise", "bun000.ply", "denoise-variants/mls", {"method=mls"});
+}
