@@ -13,7 +13,29 @@
 namespace pcflow {
 namespace {
 
-constexpr Index kLeafSize = 4;
+// The boxes of the triangles, once the mesh is checked (the constructor's errors).
+std::vector<AabbTree::Bounds> checkedTriangleBounds(const std::vector<Vec3>& vertices,
+                                                    const std::vector<std::array<Index, 3>>& triangles) {
+  if (triangles.empty()) throw std::invalid_argument("TriangleMeshDistance: the mesh has no triangles");
+  if (triangles.size() >= std::numeric_limits<Index>::max() / 2)
+    throw std::invalid_argument("TriangleMeshDistance: too many triangles");
+  for (std::size_t v = 0; v < vertices.size(); ++v)
+    if (!vertices[v].allFinite())
+      throw std::invalid_argument("TriangleMeshDistance: vertex " + std::to_string(v) + " is not finite");
+  std::vector<AabbTree::Bounds> bounds(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (const Index corner : triangles[t])
+      if (corner >= vertices.size())
+        throw std::invalid_argument("TriangleMeshDistance: triangle " + std::to_string(t) + " has corner " +
+                                    std::to_string(corner) + ", but the mesh has " +
+                                    std::to_string(vertices.size()) + " vertices");
+    const Vec3 &a = vertices[triangles[t][0]], &b = vertices[triangles[t][1]], &c = vertices[triangles[t][2]];
+    bounds[t] = {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c), (a + b + c) / 3};
+  }
+  return bounds;
+}
+
+}  // namespace
 
 Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
@@ -21,13 +43,6 @@ Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   if (!(length2 > 0)) return a;
   return a + std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) * ab;
 }
-
-// Squared distance from p to the box [lower, upper] (0 inside).
-double boxSquaredDistance(const Vec3& p, const Vec3& lower, const Vec3& upper) {
-  return (lower - p).cwiseMax(p - upper).cwiseMax(0.0).squaredNorm();
-}
-
-}  // namespace
 
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a;
@@ -61,69 +76,11 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
 
 TriangleMeshDistance::TriangleMeshDistance(std::vector<Vec3> vertices,
                                            const std::vector<std::array<Index, 3>>& triangles)
-    : vertices_(std::move(vertices)), corners_(triangles) {
-  if (corners_.empty()) throw std::invalid_argument("TriangleMeshDistance: the mesh has no triangles");
-  if (corners_.size() >= std::numeric_limits<Index>::max() / 2)
-    throw std::invalid_argument("TriangleMeshDistance: too many triangles");
-  for (std::size_t v = 0; v < vertices_.size(); ++v)
-    if (!vertices_[v].allFinite())
-      throw std::invalid_argument("TriangleMeshDistance: vertex " + std::to_string(v) + " is not finite");
-  for (std::size_t t = 0; t < corners_.size(); ++t)
-    for (const Index corner : corners_[t])
-      if (corner >= vertices_.size())
-        throw std::invalid_argument("TriangleMeshDistance: triangle " + std::to_string(t) + " has corner " +
-                                    std::to_string(corner) + ", but the mesh has " +
-                                    std::to_string(vertices_.size()) + " vertices");
-  order_.resize(corners_.size());
-  for (std::size_t t = 0; t < order_.size(); ++t) order_[t] = static_cast<Index>(t);
-  nodes_.reserve(2 * corners_.size() / kLeafSize + 2);
-  nodes_.emplace_back();
-  build(0, 0, static_cast<Index>(order_.size()));
-}
+    : vertices_(std::move(vertices)), corners_(triangles), tree_(checkedTriangleBounds(vertices_, corners_)) {}
 
-// Fills node `self` for the triangles order_[begin, end): its box, and
-// either the leaf's range or a pair of children built the same way.
-void TriangleMeshDistance::build(Index self, Index begin, Index end) {
-  const auto centroid = [&](Index t) {
-    const auto& c = corners_[t];
-    return Vec3((vertices_[c[0]] + vertices_[c[1]] + vertices_[c[2]]) / 3);
-  };
-  Vec3 lower = Vec3::Constant(std::numeric_limits<double>::infinity()), upper = -lower;
-  Vec3 centroidLower = lower, centroidUpper = upper;
-  for (Index i = begin; i < end; ++i) {
-    for (const Index corner : corners_[order_[i]]) {
-      lower = lower.cwiseMin(vertices_[corner]);
-      upper = upper.cwiseMax(vertices_[corner]);
-    }
-    const Vec3 middle = centroid(order_[i]);
-    centroidLower = centroidLower.cwiseMin(middle);
-    centroidUpper = centroidUpper.cwiseMax(middle);
-  }
-  nodes_[self].lower = lower;
-  nodes_[self].upper = upper;
-  if (end - begin <= kLeafSize) {
-    nodes_[self].first = begin;
-    nodes_[self].count = end - begin;
-    return;
-  }
-  int axis = 0;
-  const Vec3 extent = centroidUpper - centroidLower;
-  for (int k = 1; k < 3; ++k)
-    if (extent[k] > extent[axis]) axis = k;
-  const Index middle = begin + (end - begin) / 2;
-  // Ties by triangle index, so the split (and every answer) is one function of the input.
-  const auto at = [&](Index i) { return order_.begin() + static_cast<std::ptrdiff_t>(i); };
-  std::nth_element(at(begin), at(middle), at(end), [&](Index s, Index t) {
-    const double cs = centroid(s)[axis], ct = centroid(t)[axis];
-    return cs < ct || (cs == ct && s < t);
-  });
-  const auto left = static_cast<Index>(nodes_.size());
-  nodes_.emplace_back();
-  nodes_.emplace_back();
-  nodes_[self].first = left;
-  nodes_[self].count = 0;
-  build(left, begin, middle);
-  build(left + 1, middle, end);
+Vec3 TriangleMeshDistance::closestOn(Index triangle, const Vec3& p) const {
+  const auto& c = corners_[triangle];
+  return closestPointOnTriangle(p, vertices_[c[0]], vertices_[c[1]], vertices_[c[2]]);
 }
 
 TriangleMeshDistance::Nearest TriangleMeshDistance::closest(const Vec3& p) const {
@@ -133,40 +90,11 @@ TriangleMeshDistance::Nearest TriangleMeshDistance::closest(const Vec3& p) const
     best.point = Vec3::Constant(best.distance);
     return best;
   }
-  double bestSquared = std::numeric_limits<double>::infinity();
-  Index stack[128];  // depth <= log2(triangles) + 1 with median splits, two entries a level
-  int depth = 0;
-  stack[depth++] = 0;
-  while (depth > 0) {
-    const Node& node = nodes_[stack[--depth]];
-    if (boxSquaredDistance(p, node.lower, node.upper) > bestSquared) continue;
-    if (node.count > 0) {
-      for (Index i = node.first; i < node.first + node.count; ++i) {
-        const Index t = order_[i];
-        const auto& c = corners_[t];
-        const Vec3 point = closestPointOnTriangle(p, vertices_[c[0]], vertices_[c[1]], vertices_[c[2]]);
-        const double squared = (point - p).squaredNorm();
-        if (squared < bestSquared || (squared == bestSquared && t < best.triangle)) {
-          bestSquared = squared;
-          best.point = point;
-          best.triangle = t;
-        }
-      }
-      continue;
-    }
-    // The nearer child is searched first: pushed last.
-    const Index left = node.first, right = node.first + 1;
-    const double leftDistance = boxSquaredDistance(p, nodes_[left].lower, nodes_[left].upper);
-    const double rightDistance = boxSquaredDistance(p, nodes_[right].lower, nodes_[right].upper);
-    if (leftDistance <= rightDistance) {
-      stack[depth++] = right;
-      stack[depth++] = left;
-    } else {
-      stack[depth++] = left;
-      stack[depth++] = right;
-    }
-  }
-  best.distance = std::sqrt(bestSquared);
+  const AabbTree::Nearest nearest =
+      tree_.nearest(p, [&](Index triangle) { return (closestOn(triangle, p) - p).squaredNorm(); });
+  best.distance = std::sqrt(nearest.squaredDistance);
+  best.point = closestOn(nearest.primitive, p);
+  best.triangle = nearest.primitive;
   return best;
 }
 

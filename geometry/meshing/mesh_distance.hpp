@@ -5,20 +5,21 @@
 //   const TriangleMeshDistance mesh(vertices, triangles);
 //   const double d = mesh.closest(p).distance;
 //
-// A bounding-volume hierarchy of axis-aligned boxes over the triangles
-// (median split of the centroids along the longest axis, 4 triangles a
-// leaf), searched nearest box first and pruned by the best distance so far;
-// each triangle by Ericson's region test ("Real-Time Collision Detection",
-// 2005, §5.1.5). Unsigned: a mesh need not be closed or consistently
-// oriented.
+// The triangles in an AabbTree (aabb_tree.hpp), each by Ericson's region
+// test ("Real-Time Collision Detection", 2005, §5.1.5). Unsigned: a mesh
+// need not be closed or consistently oriented.
 #pragma once
 #include <array>
 #include <vector>
 
+#include "pcflow/geometry/meshing/aabb_tree.hpp"
 #include "pcflow/geometry/progress.hpp"
 #include "pcflow/geometry/types.hpp"
 
 namespace pcflow {
+
+// The point of segment [a, b] nearest to p (a when a = b).
+Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b);
 
 // The point of triangle (a, b, c) nearest to p. A degenerate triangle (zero
 // area) is the union of its edges, and of its one point when all three
@@ -45,16 +46,10 @@ class TriangleMeshDistance {
   std::size_t triangleCount() const { return corners_.size(); }
 
  private:
-  struct Node {
-    Vec3 lower, upper;  // the box of the node's triangles
-    Index first = 0;    // leaf: first of `count` triangles in order_; inner: the left child (the right is first + 1)
-    Index count = 0;    // 0 for an inner node
-  };
-  void build(Index self, Index begin, Index end);
+  Vec3 closestOn(Index triangle, const Vec3& p) const;
   std::vector<Vec3> vertices_;
   std::vector<std::array<Index, 3>> corners_;
-  std::vector<Index> order_;  // triangle indices, leaves' ranges
-  std::vector<Node> nodes_;   // nodes_[0] is the root
+  AabbTree tree_;  // over corners_
 };
 
 }  // namespace pcflow
