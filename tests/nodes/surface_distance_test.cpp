@@ -15,6 +15,7 @@
 #include "pcflow/graph/table.hpp"
 #include "support/data.hpp"
 #include "support/files.hpp"
+#include "support/meshes.hpp"
 #include "support/run_pipeline.hpp"
 
 using namespace pcflow;
@@ -24,12 +25,7 @@ namespace {
 // A torus grid mesh written as an OFF file.
 void writeTorusOff(const std::filesystem::path& file) {
   const GridMesh mesh = torusGridMesh(24, 12);
-  std::string text = "OFF\n" + std::to_string(mesh.positions.size()) + " " + std::to_string(mesh.faces.size()) + " 0\n";
-  for (const Vec3& p : mesh.positions)
-    text += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
-  for (const auto& f : mesh.faces)
-    text += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
-  test::writeFile(file, text);
+  test::writeOff(file, mesh.positions, mesh.faces);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TEST_CASE("SegmentSetDistance is the brute-force minimum over the segments", "[m
   CHECK(std::isnan(distance.distance(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0))));
 }
 
-TEST_CASE("SegmentSetDistance without segments is infinite; bad segments are rejected", "[mesh-distance]") {
+TEST_CASE("SegmentSetDistance without segments is infinite, and bad segments are rejected", "[mesh-distance]") {
   const pcflow::SegmentSetDistance none({Vec3::Zero()}, {});
   CHECK(none.distance(Vec3(1, 2, 3)) == std::numeric_limits<double>::infinity());
   CHECK_THROWS_WITH(pcflow::SegmentSetDistance({Vec3::Zero()}, {{0, 1}}),

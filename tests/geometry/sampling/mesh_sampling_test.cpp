@@ -14,45 +14,15 @@
 #include <vector>
 
 #include "pcflow/geometry/sampling/mesh_sampling.hpp"
+#include "support/meshes.hpp"
 
 using pcflow::Index;
 using pcflow::Vec3;
+using pcflow::test::cubeMesh;
+using pcflow::test::gridMesh;
 using Triangles = std::vector<std::array<Index, 3>>;
 
 namespace {
-
-// The surface of [-h, h]^3 as 12 triangles, oriented outward; vertex v is
-// the corner with coordinate k at +h when bit k of v is set.
-struct CubeMesh {
-  std::vector<Vec3> vertices;
-  Triangles triangles;
-};
-CubeMesh cubeMesh(double h) {
-  CubeMesh cube;
-  for (int v = 0; v < 8; ++v) cube.vertices.emplace_back(v & 1 ? h : -h, v & 2 ? h : -h, v & 4 ? h : -h);
-  // Each face as a quad (a, b, c, d), counter-clockwise seen from outside.
-  const std::array<std::array<Index, 4>, 6> quads = {{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                                      {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
-  for (const auto& q : quads) {
-    cube.triangles.push_back({q[0], q[1], q[2]});
-    cube.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return cube;
-}
-
-// The square [0, 1]^2 in z = 0 as an n × n grid of quads, two triangles each, normal +z.
-CubeMesh gridMesh(int n) {
-  CubeMesh grid;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) grid.vertices.emplace_back(double(i) / n, double(j) / n, 0.0);
-  const auto at = [&](int i, int j) { return static_cast<Index>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      grid.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      grid.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-    }
-  return grid;
-}
 
 // Pearson's statistic of observed counts against expected ones.
 double chiSquare(const std::vector<double>& observed, const std::vector<double>& expected) {
@@ -65,7 +35,7 @@ double chiSquare(const std::vector<double>& observed, const std::vector<double>&
 
 TEST_CASE("a meshed cube: samples on its faces, exact normals, the distance to its edges", "[mesh-sampling]") {
   const double h = 1.5;
-  const CubeMesh cube = cubeMesh(h);
+  const auto cube = cubeMesh(h);
   REQUIRE(pcflow::findSharpEdges(cube.vertices, cube.triangles).size() == 12);  // the face diagonals are flat
   const auto samples = pcflow::sampleMesh(cube.vertices, cube.triangles, {.count = 20000, .seed = 3});
   REQUIRE(samples.positions.size() == 20000);
@@ -95,7 +65,7 @@ TEST_CASE("a meshed cube: samples on its faces, exact normals, the distance to i
 }
 
 TEST_CASE("a flat grid has no sharp edges, however its faces are oriented", "[mesh-sampling]") {
-  CubeMesh grid = gridMesh(8);
+  auto grid = gridMesh(8);
   const auto samples = pcflow::sampleMesh(grid.vertices, grid.triangles, {.count = 500, .seed = 1});
   CHECK(samples.sharpEdgeCount == 0);
   for (std::size_t i = 0; i < samples.positions.size(); ++i) {
@@ -189,7 +159,7 @@ TEST_CASE("mesh samples are uniform by area, across and within triangles", "[mes
 }
 
 TEST_CASE("mesh sampling is deterministic: thread counts, and sample i whatever the count", "[mesh-sampling]") {
-  const CubeMesh cube = cubeMesh(1);
+  const auto cube = cubeMesh(1);
   pcflow::SampledMesh one, two;
   tbb::task_arena(1).execute([&] { one = pcflow::sampleMesh(cube.vertices, cube.triangles, {.count = 5000, .seed = 2}); });
   tbb::task_arena(2).execute([&] { two = pcflow::sampleMesh(cube.vertices, cube.triangles, {.count = 5000, .seed = 2}); });
@@ -202,7 +172,7 @@ TEST_CASE("mesh sampling is deterministic: thread counts, and sample i whatever 
 }
 
 TEST_CASE("mesh sampling rejects unusable meshes and angles", "[mesh-sampling]") {
-  const CubeMesh cube = cubeMesh(1);
+  const auto cube = cubeMesh(1);
   CHECK_THROWS_WITH(pcflow::sampleMesh(cube.vertices, Triangles{{0, 1, 8}}, {}),
                     Catch::Contains("triangle 0 has corner 8, but the mesh has 8 vertices"));
   std::vector<Vec3> broken = cube.vertices;
