@@ -3,6 +3,8 @@
 // polynomial height over it, evaluated at the point's foot.
 #include "pcflow/geometry/smoothing/mls_projection.hpp"
 
+#include <string>
+
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/nodes/fit_columns.hpp"
@@ -55,8 +57,13 @@ static void runMlsProject(NodeContext& context) {
   if (projected.emptyNeighborhoods)
     context.warn(std::to_string(projected.emptyNeighborhoods) + " of " + std::to_string(cloud.size()) +
                  " points have no neighbors: left where they are");
+  std::string causes;
+  for (int cause = 1; cause < mlsUndefinedCauseCount; ++cause)
+    if (const std::size_t count = projected.undefinedBy[static_cast<std::size_t>(cause)])
+      causes += (causes.empty() ? "" : "; ") + std::to_string(count) + " " +
+                std::string(mlsUndefinedCauseText(static_cast<MlsUndefinedCause>(cause)));
   Column status = fitStatusColumn(context, "mls_status", projected.status, "projections",
-                                  "too few or degenerate neighbors; those points stay, their normal is zero");
+                                  "those points stay, their normal is zero: " + causes);
   PointCloud result = cloud.withPositions(std::move(projected.positions));
   const Column* origin = cloud.find("origin");
   if (!origin || origin->width() != 1) {

@@ -96,6 +96,27 @@ FitStatus HeightFieldFit::finalize() {
   return status_;
 }
 
+double HeightFieldFit::heightNoiseGain(std::span<const Vec3> points, std::span<const double> weights) const {
+  const int count = coefficientCount(degree_);
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, maxCoefficients, maxCoefficients>;
+  using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxCoefficients, 1>;
+  // (Phi^T W Phi)^-1 e_0 by the factorisation finalize() accepted
+  const double trace = normalMatrix_.topLeftCorner(count, count).trace();
+  const Block m = normalMatrix_.topLeftCorner(count, count) / trace;
+  const Column functional = Eigen::LLT<Block>(m).solve(Column::Unit(count, 0)) / trace;
+  double sum = 0;
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    const double w = weights[j];
+    if (!(w > 0.0) || !(w < std::numeric_limits<double>::infinity())) continue;  // as add() ignores them
+    const Vec3 q = (points[j] - query_) / scale_;
+    Basis phi;
+    basis(q.dot(frame_.tangent), q.dot(frame_.bitangent), phi);
+    const double l = w * phi.head(count).dot(functional);
+    sum += l * l;
+  }
+  return std::sqrt(sum);
+}
+
 // In scaled coordinates (u~ = u / s, h~ = h / s): h = s h~, h_u = h~_u~,
 // h_uu = h~_u~u~ / s.
 double HeightFieldFit::height() const { return scale_ * coefficients_[0]; }

@@ -21,6 +21,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <cstddef>
+#include <span>
 
 #include "pcflow/geometry/fits/fit_status.hpp"
 #include "pcflow/geometry/curvature/implicit_curvature.hpp"
@@ -75,6 +76,13 @@ class HeightFieldFit {
   double residual(const Vec3& p) const;
   Eigen::Vector2d gradient() const;
   Eigen::Vector3d hessian() const;
+  // height() is linear in the neighbors' heights h_j: sum_j l_j h_j, with
+  // l_j = w_j phi_j^T (Phi^T W Phi)^-1 e_0. This is sqrt(sum_j l_j^2), the
+  // standard deviation of height() per unit of independent noise in each h_j
+  // (Gauss-Markov): below 1 the fit averages the noise out, above 1 it
+  // amplifies it (a near-interpolating fit). `points` and `weights`: those
+  // given to add(). Requires a finalize() that did not return undefined.
+  double heightNoiseGain(std::span<const Vec3> points, std::span<const double> weights) const;
   // The fitted surface's unit normal at (0, 0), on the side of the frame's
   // normal.
   Vec3 surfaceNormal() const;

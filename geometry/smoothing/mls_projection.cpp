@@ -13,9 +13,15 @@
 namespace pcflow {
 namespace {
 
-// Everything below works on the offsets a_i = (p_i - r) / h, in which
-// theta(d) = exp(-|a|^2) and t is in units of h: the energy and its
-// derivatives are then of order 1 whatever the cloud's units.
+// Everything below works on the offsets a_i = (p_i - r) / L, in units of the
+// reach L = min(h, farthest neighbor distance), in which
+// theta(d) = exp(-c |a|^2) with c = (L / h)^2 in (0, 1] (exactly 1 for the
+// default h, the farthest neighbor), and t is in units of L: the energy and
+// its derivatives are then of order 1 whatever the cloud's units and h.
+// Scaling by h instead broke on wide kernels: with h = 3 diagonals every
+// |a| < 1/3, the quadric's x^2 terms below 1e-2 of the constant one, its
+// normal equations' pivots below the singularity threshold 1e-10, and every
+// point came out undefined.
 
 // Right-handed orthonormal frame (e_x, e_y, n) around a unit n, continuous
 // away from n_z = 0 (Duff et al. 2017, "Building an orthonormal basis,
@@ -40,11 +46,11 @@ struct PcaStart {
   bool defined = false;
 };
 
-PcaStart pcaStart(std::span<const Vec3> offsets, std::span<double> weights) {
+PcaStart pcaStart(std::span<const Vec3> offsets, double c, std::span<double> weights) {
   Mat3 moments = Mat3::Zero();
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     const Vec3& a = offsets[i];
-    weights[i] = std::exp(-a.squaredNorm());
+    weights[i] = std::exp(-c * a.squaredNorm());
     moments.selfadjointView<Eigen::Lower>().rankUpdate(a, weights[i]);
   }
   moments = moments.selfadjointView<Eigen::Lower>();
@@ -70,14 +76,14 @@ struct PlaneTerms {
 
 // weights: theta(|a_i - t n|) of each neighbor; read when `knownWeights`
 // (t = 0, from the PCA start), written otherwise.
-PlaneTerms planeTerms(std::span<const Vec3> offsets, const TangentFrame& frame, double t, std::span<double> weights,
-                      bool knownWeights) {
+PlaneTerms planeTerms(std::span<const Vec3> offsets, const TangentFrame& frame, double t, double c,
+                      std::span<double> weights, bool knownWeights) {
   // Each term is F(d, t) = e^2 w with d = n.a, e = d - t and
-  // w = exp(phi), phi = -|a - t n|^2 = -(|a|^2 - 2 t d + t^2):
-  // phi_d = 2t, phi_t = 2e, phi_dd = 0, phi_dt = 2, phi_tt = -2, so
-  //   F_d  = 2 w e (1 + e t)            F_t  = 2 w e (e^2 - 1)
-  //   F_dd = w (2 + 8 e t + 4 t^2 e^2)  F_dt = w (6 e^2 + 4 t e^3 - 4 e t - 2)
-  //   F_tt = w (4 e^4 - 10 e^2 + 2),
+  // w = exp(phi), phi = -c |a - t n|^2 = -c (|a|^2 - 2 t d + t^2):
+  // phi_d = 2ct, phi_t = 2ce, phi_dd = 0, phi_dt = 2c, phi_tt = -2c, so
+  //   F_d  = 2 w e (1 + c e t)                F_t  = 2 w e (c e^2 - 1)
+  //   F_dd = w (2 + 8 c e t + 4 c^2 t^2 e^2)  F_dt = w (6 c e^2 + 4 c^2 t e^3 - 4 c e t - 2)
+  //   F_tt = w (4 c^2 e^4 - 10 c e^2 + 2),
   // and with d(u) = d + u.b - |u|^2 d / 2, b = (e_x.a, e_y.a):
   //   dF/du = F_d b, d2F/du2 = F_dd b b^T - F_d d I, d2F/du dt = F_dt b.
   PlaneTerms terms;
@@ -88,23 +94,24 @@ PlaneTerms planeTerms(std::span<const Vec3> offsets, const TangentFrame& frame, 
     const double bu = frame.tangent.dot(a);
     const double bv = frame.bitangent.dot(a);
     const double e = d - t;
-    if (!knownWeights) weights[i] = std::exp(-(a - t * frame.normal).squaredNorm());
+    if (!knownWeights) weights[i] = std::exp(-c * (a - t * frame.normal).squaredNorm());
     const double w = weights[i];
     const double we = w * e;
-    const double fd = 2 * we * (1 + e * t);
-    const double fdd = w * (2 + 4 * e * t * (2 + e * t));
-    const double fdt = w * (6 * e * e + 4 * t * e * e * e - 4 * e * t - 2);
+    const double ce = c * e;
+    const double fd = 2 * we * (1 + ce * t);
+    const double fdd = w * (2 + 4 * ce * t * (2 + ce * t));
+    const double fdt = w * (6 * ce * e + 4 * t * ce * ce * e - 4 * ce * t - 2);
     terms.energy += we * e;
     gu += fd * bu;
     gv += fd * bv;
-    gt += 2 * we * (e * e - 1);
+    gt += 2 * we * (ce * e - 1);
     huu += fdd * bu * bu;
     huv += fdd * bu * bv;
     hvv += fdd * bv * bv;
     curvature += fd * d;
     hut += fdt * bu;
     hvt += fdt * bv;
-    htt += w * (4 * e * e * e * e - 10 * e * e + 2);
+    htt += w * (4 * ce * ce * e * e - 10 * ce * e + 2);
   }
   terms.gradient << gu, gv, gt;
   terms.hessian << huu - curvature, huv, hut,  //
@@ -158,21 +165,49 @@ constexpr double dampingFactor = 4;
 // worth taking (Newton's next one is then 1e-16).
 constexpr double energyRounding = 1e-13;
 
-// Step 1 on scaled offsets: Newton's method with Levenberg-Marquardt
-// damping, every step kept inside |t| < 1 (= h), the basin of the local
-// minimum near r (on a plane E(t) ~ t^2 exp(-t^2) grows up to |t| = h and
-// falls beyond it).
+// Why a fit that needs `needed` neighbors failed on them. Only the
+// neighbors at a distinct position other than the point's count: the point
+// (a = 0) weighs 1 whatever h and tells nothing about the plane through it,
+// and copies of one position add no information. The kernel is too narrow
+// when Kish's effective number of the others, (sum w)^2 / sum w^2, is below
+// `needed` and below half their number: the default kernel (h the farthest
+// neighbor, every w in [e^-1, 1]) never goes below 4 e^-1 / (1 + e^-1)^2 =
+// 0.79 of it, so only a kernel narrower than the neighborhood does.
+MlsUndefinedCause failureCause(std::span<const Vec3> offsets, std::span<const double> weights, std::size_t needed) {
+  std::size_t others = 0, distinct = 0;
+  double sum = 0, squares = 0;
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    if (offsets[i] == Vec3::Zero()) continue;
+    ++others;
+    sum += weights[i];
+    squares += weights[i] * weights[i];
+    distinct += std::find(offsets.begin(), offsets.begin() + std::ptrdiff_t(i), offsets[i]) == offsets.begin() + std::ptrdiff_t(i);
+  }
+  if (distinct < needed) return MlsUndefinedCause::tooFewNeighbors;
+  const double effective = squares > 0 ? sum * sum / squares : 0;
+  return effective < double(needed) && effective < 0.5 * double(others) ? MlsUndefinedCause::narrowKernel
+                                                                       : MlsUndefinedCause::degenerate;
+}
+
+// Step 1 on scaled offsets (kernel exp(-c |a|^2)): Newton's method with
+// Levenberg-Marquardt damping, every step kept inside |t| < h (1 / sqrt(c)
+// in units of the reach), the basin of the local minimum near r (on a plane
+// E(t) ~ t^2 exp(-t^2 / h^2) grows up to |t| = h and falls beyond it).
 // `weights` ends with theta(|a_i - t n|) at the plane found (step 2's
 // weights); `trialWeights` is scratch of the same size.
-MlsReferencePlane referencePlane(std::span<const Vec3> offsets, const MlsProjectionOptions& options,
+MlsReferencePlane referencePlane(std::span<const Vec3> offsets, double c, const MlsProjectionOptions& options,
                                  std::vector<double>& weights, std::vector<double>& trialWeights) {
   MlsReferencePlane plane;
   if (offsets.size() < PlaneFit::minNeighbors) return plane;
-  const PcaStart start = pcaStart(offsets, weights);
-  if (!start.defined) return plane;
+  const PcaStart start = pcaStart(offsets, c, weights);
+  if (!start.defined) {
+    plane.cause = failureCause(offsets, weights, PlaneFit::minNeighbors);
+    return plane;
+  }
+  const double offsetLimit = 1 / std::sqrt(c);  // h in units of the reach; infinite when c underflows to 0
   TangentFrame frame = frameAround(start.normal);
   double t = 0;
-  PlaneTerms terms = options.maxIterations > 0 ? planeTerms(offsets, frame, t, weights, true) : PlaneTerms{};
+  PlaneTerms terms = options.maxIterations > 0 ? planeTerms(offsets, frame, t, c, weights, true) : PlaneTerms{};
   double lastDamping = 0;
   while (plane.iterations < options.maxIterations) {
     const double smallest = firstDamping * std::max(terms.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
@@ -186,9 +221,9 @@ MlsReferencePlane referencePlane(std::span<const Vec3> offsets, const MlsProject
         plane.converged = true;
         break;
       }
-      if (solved && std::abs(t + step[2]) < 1) {
+      if (solved && std::abs(t + step[2]) < offsetLimit) {
         const TangentFrame trialFrame = frameAround(turned(frame, step[0], step[1]));
-        const PlaneTerms trial = planeTerms(offsets, trialFrame, t + step[2], trialWeights, false);
+        const PlaneTerms trial = planeTerms(offsets, trialFrame, t + step[2], c, trialWeights, false);
         if (trial.energy <= terms.energy * (1 + energyRounding)) {
           weights.swap(trialWeights);
           frame = trialFrame;
@@ -209,23 +244,26 @@ MlsReferencePlane referencePlane(std::span<const Vec3> offsets, const MlsProject
   plane.offset = t;
   plane.status = plane.converged ? (offsets.size() < PlaneFit::stableNeighbors ? FitStatus::unstable : FitStatus::stable)
                                  : FitStatus::unstable;
+  plane.cause = MlsUndefinedCause::none;
   return plane;
 }
 
 FitStatus worse(FitStatus a, FitStatus b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
 
-// Steps 1 and 2 on scaled offsets; h turns the results back into lengths.
-MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& query, double h,
+// Steps 1 and 2 on offsets in units of the reach; `reach` turns the results
+// back into lengths.
+MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& query, double reach, double c,
                                   const MlsProjectionOptions& options) {
   MlsPointProjection result;
   result.position = query;
-  if (!(h > 0)) return result;
   thread_local std::vector<double> weights, trialWeights;
   weights.resize(offsets.size());
   trialWeights.resize(offsets.size());
-  MlsReferencePlane plane = referencePlane(offsets, options, weights, trialWeights);
+  MlsReferencePlane plane = referencePlane(offsets, c, options, weights, trialWeights);
   if (plane.status == FitStatus::undefined) {
+    plane.offset *= reach;
     result.plane = plane;
+    result.cause = plane.cause;
     return result;
   }
   // Step 2: g over the frame centred at q = t n (scaled), weights
@@ -236,20 +274,37 @@ MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& que
   fit.init(q, frame, {.degree = options.degree, .scale = 1});
   for (std::size_t i = 0; i < offsets.size(); ++i) fit.add(offsets[i], weights[i]);
   const FitStatus heightStatus = fit.finalize();
-  // q + g(0, 0) n - r, in lengths: a move along n
-  const double move = h * (plane.offset + fit.height());
-  plane.offset *= h;
+  // q + g(0, 0) n - r, in units of the reach: a move along n
+  const double move = plane.offset + fit.height();
+  plane.offset *= reach;
   result.plane = plane;
-  if (heightStatus == FitStatus::undefined) return result;
+  if (heightStatus == FitStatus::undefined) {
+    result.cause = failureCause(offsets, weights, std::size_t(HeightFieldFit::coefficientCount(options.degree)));
+    return result;
+  }
+  // A fit that does not reduce the neighbors' noise, or moves the point out of the
+  // ball they lie in, says less about the surface than the point itself.
+  if (!(fit.heightNoiseGain(offsets, weights) < 1)) {
+    result.cause = MlsUndefinedCause::noNoiseReduction;
+    return result;
+  }
+  if (!(std::abs(move) <= 1)) {
+    result.cause = MlsUndefinedCause::beyondReach;
+    return result;
+  }
   const Eigen::Vector2d slope = fit.gradient();
   // the graph's normal at (0, 0), as heightFieldDifferential takes it
   const Vec3 normal = (frame.normal - slope.x() * frame.tangent - slope.y() * frame.bitangent).normalized();
-  const Vec3 position = query + move * plane.normal;
-  if (!position.allFinite() || !normal.allFinite()) return result;
+  const Vec3 position = query + (reach * move) * plane.normal;
+  if (!position.allFinite() || !normal.allFinite()) {
+    result.cause = MlsUndefinedCause::notFinite;
+    return result;
+  }
   result.position = position;
-  result.displacement = move;
+  result.displacement = reach * move;
   result.normal = normal;
   result.status = worse(plane.status, heightStatus);
+  result.cause = MlsUndefinedCause::none;
   return result;
 }
 
@@ -276,28 +331,54 @@ void checkCloud(Positions points, const NeighborLists& neighbors, std::span<cons
                                 " orientation normals for a cloud of " + std::to_string(n) + " points");
 }
 
-// The kernel width for a neighborhood of offsets p_i - r (unscaled).
-double kernelWidth(std::span<const Vec3> offsets, const MlsProjectionOptions& options) {
-  if (options.radius > 0) return options.radius;
+// The reach min(h, farthest neighbor distance) of a neighborhood of offsets
+// p_i - r (unscaled), for a kernel of width h (0: the farthest neighbor).
+double reachOf(std::span<const Vec3> offsets, double h) {
   double farthest = 0;
   for (const Vec3& a : offsets) farthest = std::max(farthest, a.squaredNorm());
-  return std::sqrt(farthest);
+  farthest = std::sqrt(farthest);
+  return h > 0 ? std::min(h, farthest) : farthest;
 }
 
-// Scales the offsets in place by 1 / h and projects.
+// c = (reach / h)^2 of the scaled kernel exp(-c |a|^2), exactly 1 when the
+// reach is h.
+double kernelFactor(double reach, double h) { return h > 0 && reach != h ? (reach / h) * (reach / h) : 1.0; }
+
+// Scales the offsets in place by 1 / reach and projects.
 MlsPointProjection projectNeighborhood(std::vector<Vec3>& offsets, const Vec3& query,
                                        const MlsProjectionOptions& options) {
-  const double h = kernelWidth(offsets, options);
-  if (!(h > 0) || !std::isfinite(h)) {
+  const double reach = reachOf(offsets, options.radius);
+  if (!(reach > 0) || !std::isfinite(reach)) {
+    // no neighbors, or every one at the point itself
     MlsPointProjection unmoved;
     unmoved.position = query;
+    unmoved.cause = offsets.size() < PlaneFit::minNeighbors ? MlsUndefinedCause::tooFewNeighbors
+                                                            : MlsUndefinedCause::degenerate;
     return unmoved;
   }
-  for (Vec3& a : offsets) a /= h;
-  return projectOffsets(offsets, query, h, options);
+  for (Vec3& a : offsets) a /= reach;
+  return projectOffsets(offsets, query, reach, kernelFactor(reach, options.radius), options);
 }
 
 }  // namespace
+
+std::string_view mlsUndefinedCauseText(MlsUndefinedCause cause) {
+  switch (cause) {
+    case MlsUndefinedCause::none: return "defined";
+    case MlsUndefinedCause::tooFewNeighbors:
+      return "with fewer neighbors (other than the point and its duplicates) than the fit needs (3, or 6 for degree 2)";
+    case MlsUndefinedCause::degenerate:
+      return "with neighbors too degenerate for the fit (on a line or at a point; for degree 2, footprints on a conic "
+             "such as two lines or a circle: try degree 1)";
+    case MlsUndefinedCause::narrowKernel:
+      return "where the radius is so small beside the neighbors' distances that too few of them carry weight (raise it)";
+    case MlsUndefinedCause::noNoiseReduction:
+      return "where the fit would not reduce the noise (too few neighbors for the degree: use more, or degree 1)";
+    case MlsUndefinedCause::beyondReach: return "whose move would be longer than the radius or the farthest neighbor";
+    case MlsUndefinedCause::notFinite: return "with a non-finite result";
+  }
+  return "undefined";
+}
 
 double mlsPlaneEnergy(std::span<const Vec3> neighbors, const Vec3& query, const Vec3& normal, double offset,
                       double h) {
@@ -318,10 +399,18 @@ MlsReferencePlane mlsReferencePlane(std::span<const Vec3> neighbors, const Vec3&
                                 std::to_string(h));
   std::vector<Vec3> offsets;
   offsets.reserve(neighbors.size());
-  for (const Vec3& p : neighbors) offsets.push_back((p - query) / h);
+  for (const Vec3& p : neighbors) offsets.push_back(p - query);
+  const double reach = reachOf(offsets, h);
+  if (!(reach > 0)) {
+    MlsReferencePlane none;
+    none.cause = offsets.size() < PlaneFit::minNeighbors ? MlsUndefinedCause::tooFewNeighbors
+                                                         : MlsUndefinedCause::degenerate;
+    return none;
+  }
+  for (Vec3& a : offsets) a /= reach;
   std::vector<double> weights(offsets.size()), trialWeights(offsets.size());
-  MlsReferencePlane plane = referencePlane(offsets, options, weights, trialWeights);
-  plane.offset *= h;
+  MlsReferencePlane plane = referencePlane(offsets, kernelFactor(reach, h), options, weights, trialWeights);
+  plane.offset *= reach;
   return plane;
 }
 
@@ -344,6 +433,7 @@ MlsProjection mlsProject(Positions points, const NeighborLists& neighbors, const
   result.displacement.resize(n);
   result.normal.resize(n);
   result.status.resize(n);
+  std::vector<MlsUndefinedCause> causes(n);
   parallelFor(
       n,
       [&](std::size_t i) {
@@ -362,9 +452,13 @@ MlsProjection mlsProject(Positions points, const NeighborLists& neighbors, const
         result.displacement[i] = projected.displacement;
         result.normal[i] = projected.normal;
         result.status[i] = projected.status;
+        causes[i] = projected.cause;
       },
       progress);
-  for (std::size_t i = 0; i < n; ++i) result.emptyNeighborhoods += neighbors.of(i).empty();
+  for (std::size_t i = 0; i < n; ++i) {
+    result.emptyNeighborhoods += neighbors.of(i).empty();
+    if (causes[i] != MlsUndefinedCause::none) ++result.undefinedBy[static_cast<std::size_t>(causes[i])];
+  }
   return result;
 }
 

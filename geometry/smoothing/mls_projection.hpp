@@ -20,8 +20,10 @@
 // Every point is projected from the input positions only, so the result
 // depends neither on the order nor on the thread count.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "pcflow/geometry/fits/fit_status.hpp"
@@ -35,19 +37,56 @@ struct MlsProjectionOptions {
   // h of theta(d) = exp(-d^2 / h^2). 0: each neighborhood's own farthest
   // neighbor distance (that neighbor then weighs e^-1, as with PCL's
   // MovingLeastSquares and its default sqr_gauss_param = radius^2). Must be
-  // >= 0 and finite.
+  // >= 0 and finite. Any h works: the computation runs in units of the
+  // neighborhood's reach min(h, farthest neighbor distance), so a kernel far
+  // wider than the neighborhood gives the unweighted least-squares fit (all
+  // theta 1), and one far narrower is reported as such (narrowKernel).
   double radius = 0;
   // The height polynomial's degree: 1 (a plane: biased by the curvature,
   // Digne et al. 2011, Theorem 2) or 2 (a quadric: no bias to second order).
   int degree = 2;
-  // Step 1 stops when a Newton step moves t by less than tolerance * h and
-  // turns n by less than tolerance radians. > 0.
+  // Step 1 stops when a Newton step moves t by less than tolerance times the
+  // neighborhood's reach (see radius) and turns n by less than tolerance
+  // radians. > 0.
   double tolerance = 1e-9;
   // Newton steps at most; 0 keeps the start (t = 0, the PCA normal), which is
   // the notes' hole-filling variant. A neighborhood that has not converged
   // within them is unstable.
   int maxIterations = 20;
 };
+
+// Why a projection is undefined; the point then stays where it is. The
+// reach is min(h, the farthest neighbor's distance): the neighbors all lie
+// within it.
+enum class MlsUndefinedCause {
+  none,  // defined
+  // fewer distinct neighbor positions other than the point's own than the
+  // fit needs: 3 for the plane, the polynomial's coefficients (3, 6)
+  tooFewNeighbors,
+  // enough of them, but on a line or at a point, or (degree 2) with their
+  // footprints on H on a conic (two lines, a circle), which no quadric fits
+  // uniquely
+  degenerate,
+  // h so narrow beside the neighbors' distances that too few of them carry
+  // weight: Kish's effective count (sum theta)^2 / sum theta^2 of the
+  // neighbors other than the point is below what the fit needs and below
+  // half their number (theta underflows to 0 beyond 27 h)
+  narrowKernel,
+  // the height's noise gain (HeightFieldFit::heightNoiseGain) is >= 1: the
+  // fit would not reduce the noise of the point, whose own position has gain
+  // 1 (a near-interpolating polynomial: too few neighbors for the degree).
+  // With KNN k = 6..8 without the point itself, a quadric through them can
+  // throw the point hundreds of spacings away; staying is better.
+  noNoiseReduction,
+  // the move would be longer than the reach: the projection would leave the
+  // ball the neighbors lie in, where the fit says nothing about the surface
+  beyondReach,
+  notFinite,  // a non-finite result (never expected: a guard)
+};
+inline constexpr int mlsUndefinedCauseCount = 7;
+// "with fewer neighbors than the fit needs (...)", ...: what a warning says
+// after the count of the points undefined by `cause`, with the remedy.
+std::string_view mlsUndefinedCauseText(MlsUndefinedCause cause);
 
 // Step 1's plane: normal n (unit) and offset t, so that q = r + t n.
 struct MlsReferencePlane {
@@ -56,6 +95,7 @@ struct MlsReferencePlane {
   int iterations = 0;     // Newton steps taken
   bool converged = false;
   FitStatus status = FitStatus::undefined;  // undefined: no start (see mlsReferencePlane)
+  MlsUndefinedCause cause = MlsUndefinedCause::tooFewNeighbors;  // none unless undefined
 };
 
 // One point's projection.
@@ -69,6 +109,7 @@ struct MlsPointProjection {
   // normalised, on n's side; zero where undefined
   Vec3 normal = Vec3::Zero();
   FitStatus status = FitStatus::undefined;
+  MlsUndefinedCause cause = MlsUndefinedCause::tooFewNeighbors;  // none unless undefined
   MlsReferencePlane plane;
 };
 
@@ -81,19 +122,23 @@ double mlsPlaneEnergy(std::span<const Vec3> neighbors, const Vec3& query, const 
 // not lower E, and kept within |t| < h (beyond it E decreases to 0 as the
 // plane leaves every kernel: the local minimum wanted is the one near r).
 // undefined: fewer than 3 neighbors, neighbors (about the query) on a line
-// or a point, or non-finite input; unstable: fewer than 6 neighbors, or not
-// converged within maxIterations. std::invalid_argument for h not positive
-// and finite or options out of range.
+// or a point, too few carrying weight (narrowKernel), or non-finite input;
+// unstable: fewer than 6 neighbors, or not converged within maxIterations.
+// std::invalid_argument for h not positive and finite or options out of
+// range.
 MlsReferencePlane mlsReferencePlane(std::span<const Vec3> neighbors, const Vec3& query, double h,
                                     const MlsProjectionOptions& options = {});
 
 // Steps 1 and 2 for one point, with h = options.radius, or the farthest
-// neighbor's distance when it is 0. undefined where step 1 is, with fewer
-// neighbors than the polynomial's coefficients (3 for degree 1, 6 for 2), or
-// where its least squares are singular (the neighbors' footprints on H on a
-// line); unstable where step 1 is, or with fewer than twice the
-// coefficients; stable otherwise. std::invalid_argument for options out of
-// range.
+// neighbor's distance when it is 0. undefined (the point stays, `cause`
+// says why) where step 1 is, with fewer neighbors than the polynomial's
+// coefficients (3 for degree 1, 6 for 2), where its least squares are
+// singular (the neighbors' footprints on H on a line), where the fitted
+// height amplifies noise (gain >= 1), or where the move would exceed the
+// reach min(h, farthest neighbor): so no point ever moves farther than its
+// farthest neighbor or h. unstable where step 1 is, or with fewer than
+// twice the coefficients; stable otherwise. std::invalid_argument for
+// options out of range.
 MlsPointProjection mlsProjectPoint(std::span<const Vec3> neighbors, const Vec3& query,
                                    const MlsProjectionOptions& options = {});
 
@@ -103,6 +148,8 @@ struct MlsProjection {
   std::vector<Vec3> normal;         // zero where undefined
   std::vector<FitStatus> status;
   std::size_t emptyNeighborhoods = 0;  // points with no neighbors (undefined too)
+  // the undefined points by cause, indexed by MlsUndefinedCause (none: 0)
+  std::array<std::size_t, mlsUndefinedCauseCount> undefinedBy{};
 
   std::size_t size() const { return status.size(); }
 };

@@ -185,3 +185,46 @@ nodes:
   CHECK_FALSE(std::filesystem::exists(written));
   CHECK(dir.entries().empty());
 }
+
+TEST_CASE("MLSProject: 7 neighbors without the point leave the fits that add noise, and the warning says so",
+          "[nodes][mls_projection]") {
+  const auto result = test::runPipeline(R"(pcflow: 1
+nodes:
+  s: { type: Sample, params: { shape: sphere, n: 5000, seed: 2 } }
+  noisy: { type: AddNoise, in: { points: s }, params: { position_sigma: 0.003, seed: 3 } }
+  knn: { type: KNN, in: { points: noisy }, params: { k: 7, include_self: false } }
+  mls: { type: MLSProject, in: { points: noisy, neighbors: knn } }
+)");
+  const auto& noisy = result.output("noisy").as<PointCloud>();
+  const auto& moved = result.output("mls").as<PointCloud>();
+  const auto& lists = result.output("knn").as<Neighbors>();
+  const auto displacement = moved.scalars("displacement");
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    double farthest = 0;
+    for (Index j : lists.of(i)) farthest = std::max(farthest, (noisy.positions()[j] - noisy.positions()[i]).norm());
+    REQUIRE(std::abs(displacement[i]) <= farthest);
+    if (moved.column("mls_status").at(i) == 2) REQUIRE(moved.positions()[i] == noisy.positions()[i]);
+  }
+  CHECK(rmsDistanceToUnitSphere(moved.positions()) <= rmsDistanceToUnitSphere(noisy.positions()));
+  const auto& warnings = result.record("mls").warnings;
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Catch::Contains("projections are undefined") &&
+                              Catch::Contains("where the fit would not reduce the noise") &&
+                              Catch::Contains("use more, or degree 1"));
+}
+
+TEST_CASE("MLSProject: a radius of 3 diagonals smooths like a plane fit, a tiny one is named in the warning",
+          "[nodes][mls_projection]") {
+  const auto wide = test::runPipeline(noisySpherePipeline("{ radius: 3 diagonal, degree: 1 }", 0.001));
+  CHECK(wide.record("mls").warnings.empty());
+  const auto& noisy = wide.output("noisy").as<PointCloud>();
+  const auto& moved = wide.output("mls").as<PointCloud>();
+  for (std::size_t i = 0; i < moved.size(); ++i) REQUIRE(moved.column("mls_status").at(i) != 2);
+  CHECK(rmsDistanceToUnitSphere(moved.positions()) < 0.7 * rmsDistanceToUnitSphere(noisy.positions()));
+
+  const auto narrow = test::runPipeline(noisySpherePipeline("{ radius: 1e-9 spacing }"));
+  REQUIRE(narrow.record("mls").warnings.size() == 1);
+  CHECK_THAT(narrow.record("mls").warnings[0],
+             Catch::Contains("20000 of 20000 projections are undefined") &&
+                 Catch::Contains("20000 where the radius is so small") && Catch::Contains("raise it"));
+}

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <tbb/task_arena.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "pcflow/geometry/fits/height_field_fit.hpp"
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/random.hpp"
 #include "pcflow/geometry/smoothing/mls_projection.hpp"
@@ -392,4 +394,157 @@ TEST_CASE("MLS projection rejects bad input with a message that says what is wro
   // a listener that throws cancels: the exception reaches the caller
   CHECK_THROWS_WITH(mlsProject(points, neighbors, {}, {}, [](std::size_t) { throw std::runtime_error("cancelled"); }),
                     "cancelled");
+}
+
+TEST_CASE("MLS height noise gain equals the Gauss-Markov gain of the weighted fit", "[mls_projection]") {
+  // the true frame of a noisy plane (z up), centred at a point's footprint
+  const std::vector<Vec3> points = noisyPlane(12, 0.1, 0.01, 5);
+  const NeighborLists knn = knnAll(points, {.k = 14});
+  for (Index i : {0, 40, 77}) {
+    const std::vector<Vec3> neighbors = gather(points, knn.of(i));
+    const Vec3 query(points[i].x(), points[i].y(), 0);
+    double h2 = 0;
+    for (const Vec3& p : neighbors) h2 = std::max(h2, (p - query).squaredNorm());
+    for (int degree : {1, 2}) {
+      HeightFieldFit fit;
+      fit.init(query, TangentFrame{}, {.degree = degree, .scale = std::sqrt(h2)});
+      std::vector<double> weights;
+      for (const Vec3& p : neighbors) {
+        const double x = p.x() - query.x(), y = p.y() - query.y();
+        weights.push_back(std::exp(-(x * x + y * y) / h2));
+        fit.add(p, weights.back());
+      }
+      REQUIRE(fit.finalize() != FitStatus::undefined);
+      CHECK(fit.heightNoiseGain(neighbors, weights) == Approx(heightNoiseGain(neighbors, query, degree)).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("MLS projection with 6 to 8 neighbors moves no point beyond its farthest one and leaves the noisier fits",
+          "[mls_projection]") {
+  // KNN without the point itself: with 6 neighbors a quadric interpolates
+  // them and its value at the point can be anything (the old code moved
+  // points 250 spacings); each point must stay within the ball its
+  // neighbors lie in, and the cloud must come out no noisier than it went in.
+  const std::size_t n = 5000;
+  const double spacing = std::sqrt(4 * std::numbers::pi / double(n));
+  const std::vector<Vec3> points = radialNoise(fibonacciSphere(n, 1), 0.2 * spacing, 11);
+  for (std::size_t k : {6, 7, 8}) {
+    INFO("k = " << k);
+    const NeighborLists knn = knnAll(points, {.k = k, .includeSelf = false});
+    const MlsProjection result = mlsProject(points, knn, {.degree = 2});
+    std::vector<double> before, after;
+    std::size_t undefined = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double farthest = 0;
+      for (Index j : knn.of(i)) farthest = std::max(farthest, (points[j] - points[i]).norm());
+      REQUIRE(std::abs(result.displacement[i]) <= farthest);
+      REQUIRE((result.positions[i] - points[i]).norm() <= farthest * (1 + 1e-12));
+      if (result.status[i] == FitStatus::undefined) {
+        ++undefined;
+        REQUIRE(result.positions[i] == points[i]);
+      }
+      before.push_back(points[i].norm() - 1);
+      after.push_back(result.positions[i].norm() - 1);
+    }
+    CHECK(rms(after) <= rms(before));
+    // every undefined point has its cause: mostly the fit's noise gain, a
+    // few (k = 6) footprints on a conic, which 6 points nearly always are
+    // close to
+    std::size_t counted = 0;
+    for (std::size_t count : result.undefinedBy) counted += count;
+    CHECK(counted == undefined);
+    CHECK(result.undefinedBy[static_cast<std::size_t>(MlsUndefinedCause::noNoiseReduction)] > undefined / 2);
+  }
+}
+
+TEST_CASE("MLS projection with a kernel far wider than the neighborhood is the unweighted least-squares fit",
+          "[mls_projection]") {
+  // all theta 1: step 1's minimum is the total least-squares plane through
+  // the neighbors' centroid, t = n.(centroid - r) (the old code scaled by h,
+  // and at h = 1e300 every offset underflowed: no plane)
+  const std::vector<Vec3> points = noisyPlane(30, 0.1, 0.01, 3);
+  const NeighborLists knn = knnAll(points, {.k = 16});
+  for (Index i : {0, 100, 465}) {
+    const std::vector<Vec3> neighbors = gather(points, knn.of(i));
+    Vec3 centroid = Vec3::Zero();
+    for (const Vec3& p : neighbors) centroid += p / double(neighbors.size());
+    Mat3 scatter = Mat3::Zero();
+    for (const Vec3& p : neighbors) scatter += (p - centroid) * (p - centroid).transpose();
+    const Vec3 normal = Eigen::SelfAdjointEigenSolver<Mat3>(scatter).eigenvectors().col(0);
+    for (double h : {1e3, 1e300}) {
+      INFO("point " << i << ", h = " << h);
+      const MlsReferencePlane plane = mlsReferencePlane(neighbors, points[i], h);
+      REQUIRE(plane.status == FitStatus::stable);
+      CHECK(std::abs(plane.normal.dot(normal)) == Approx(1).epsilon(1e-12));
+      CHECK(plane.offset == Approx(plane.normal.dot(centroid - points[i])).margin(1e-12));
+    }
+  }
+  // a radius of 3 diagonals or 1e300 projects every point, and smooths
+  std::vector<double> before, wide, widest;
+  const MlsProjection threeDiagonals = mlsProject(points, knnAll(points, {.k = 16}), {.radius = 3 * 3 * std::sqrt(2.0)});
+  const MlsProjection huge = mlsProject(points, knnAll(points, {.k = 16}), {.radius = 1e300});
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    REQUIRE(threeDiagonals.status[i] == FitStatus::stable);
+    REQUIRE(huge.status[i] == FitStatus::stable);
+    before.push_back(points[i].z());
+    wide.push_back(threeDiagonals.positions[i].z());
+    widest.push_back(huge.positions[i].z());
+  }
+  CHECK(rms(wide) < 0.7 * rms(before));
+  CHECK(rms(widest) == Approx(rms(wide)).epsilon(1e-6));
+}
+
+TEST_CASE("MLS projection with a kernel far narrower than the spacing says so", "[mls_projection]") {
+  const std::vector<Vec3> points = noisyPlane(10, 0.1, 0.01, 3);
+  const NeighborLists knn = knnAll(points, {.k = 16});
+  for (double h : {1e-3, 1e-300}) {
+    const MlsProjection narrow = mlsProject(points, knn, {.radius = h});
+    CHECK(narrow.undefinedBy[static_cast<std::size_t>(MlsUndefinedCause::narrowKernel)] == points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) REQUIRE(narrow.positions[i] == points[i]);
+  }
+}
+
+TEST_CASE("MLS projection of duplicated points: copies project alike, too few distinct neighbors are named",
+          "[mls_projection]") {
+  // every point of a wavy grid three times
+  std::vector<Vec3> points;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int copy = 0; copy < 3; ++copy) points.emplace_back(0.1 * i, 0.1 * j, 0.01 * std::sin(1.3 * i + 0.7 * j));
+  const MlsProjection result = mlsProject(points, knnAll(points, {.k = 24}));
+  std::size_t undefined = 0;
+  for (std::size_t i = 0; i < points.size(); i += 3) {
+    REQUIRE(result.positions[i].allFinite());
+    REQUIRE(result.positions[i + 1] == result.positions[i]);
+    REQUIRE(result.positions[i + 2] == result.positions[i]);
+    undefined += result.status[i] == FitStatus::undefined;
+  }
+  // a few border points see 8 positions on two grid lines only: no quadric
+  CHECK(undefined < 10);
+  CHECK(result.undefinedBy[static_cast<std::size_t>(MlsUndefinedCause::degenerate)] == 3 * undefined);
+  // 6 neighbors: the point's 3 copies and 3 copies of one other, fewer
+  // distinct positions than a plane's 3
+  const MlsProjection few = mlsProject(points, knnAll(points, {.k = 6}));
+  CHECK(few.undefinedBy[static_cast<std::size_t>(MlsUndefinedCause::tooFewNeighbors)] == points.size());
+  // every point at one position
+  const std::vector<Vec3> same(10, Vec3(1, 2, 3));
+  const MlsProjection one = mlsProject(same, knnAll(same, {.k = 5}));
+  CHECK(one.undefinedBy[static_cast<std::size_t>(MlsUndefinedCause::degenerate)] == same.size());
+}
+
+TEST_CASE("MLS projection of degree 2 on footprints along a conic is undefined, degree 1 fits them",
+          "[mls_projection]") {
+  // a planar circle: its points' footprints satisfy x^2 + y^2 = 1, so no
+  // quadric height is unique
+  std::vector<Vec3> circle;
+  for (int i = 0; i < 60; ++i) circle.emplace_back(std::cos(0.1 * i), std::sin(0.1 * i), 0);
+  const NeighborLists knn = knnAll(circle, {.k = 10});
+  const MlsProjection quadric = mlsProject(circle, knn, {.degree = 2});
+  CHECK(quadric.undefinedBy[static_cast<std::size_t>(MlsUndefinedCause::degenerate)] == circle.size());
+  const MlsProjection plane = mlsProject(circle, knn, {.degree = 1});
+  for (std::size_t i = 0; i < circle.size(); ++i) {
+    REQUIRE(plane.status[i] != FitStatus::undefined);
+    REQUIRE(plane.positions[i].allFinite());
+  }
 }
