@@ -29,7 +29,7 @@ static NodeSpec mlsProjectSpec() {
                       "signed length of the move, positive along `normal`, `normal` the fitted polynomial's unit "
                       "normal (zero where undefined); status 0 stable / 1 unstable / 2 undefined"})
       .param(Param::length("radius").def("auto").above(0).allowAuto("each neighborhood's farthest neighbor").doc(
-          "h of the Gaussian weight θ(d) = exp(-d²/h²)"))
+          "h of the Gaussian weight θ(d) = exp(-d²/h²); any width, however large"))
       .param(Param::integer("degree").def(2).min(1).max(2).doc(
           "the height polynomial's degree: 1 (a plane, biased inward on curved surfaces by about 0.2 h² × "
           "curvature) or 2 (a quadric, no such bias)"))
@@ -38,10 +38,15 @@ static NodeSpec mlsProjectSpec() {
            "the Hessian is not positive definite). Step 2 fits the height g(x, y) over that plane by least squares "
            "weighted by θ(‖p_i − q‖); the point moves to q + g(0, 0) n, along n. Every point is projected from the "
            "input positions, never from points already moved, so the result is the same at any thread count. "
-           "Status: undefined (the point stays, `displacement` 0, `normal` zero) with fewer neighbors than the "
-           "polynomial's coefficients (3, 6), a degenerate (collinear) neighborhood, or an empty list, which a "
-           "warning counts; unstable with fewer than twice the coefficients or when Newton did not converge in 20 "
-           "steps.");
+           "Any radius works: the fit runs in units of min(h, the farthest neighbor), so a radius far beyond the "
+           "neighborhood gives the unweighted least-squares fit. No point moves farther than that reach (the ball "
+           "its neighbors lie in), and none by a fit whose height has a noise gain sqrt(Σ l_j²) ≥ 1, where "
+           "g(0, 0) = Σ l_j h_j: such a near-interpolating fit (a quadric through 6 to 8 neighbors) would not "
+           "reduce the point's noise, so the point stays. Status: undefined (the point stays, `displacement` 0, "
+           "`normal` zero) for those, with fewer distinct neighbors than the polynomial's coefficients (3, 6), a "
+           "degenerate neighborhood (on a line, or footprints on a conic for degree 2), a radius so small that too "
+           "few neighbors carry weight, or an empty list; the warning counts each cause and says what to change. "
+           "Unstable with fewer than twice the coefficients or when Newton did not converge in 20 steps.");
 }
 
 static void runMlsProject(NodeContext& context) {

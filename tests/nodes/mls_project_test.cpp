@@ -215,7 +215,7 @@ nodes:
 
 TEST_CASE("MLSProject: a radius of 3 diagonals smooths like a plane fit, a tiny one is named in the warning",
           "[nodes][mls_projection]") {
-  const auto wide = test::runPipeline(noisySpherePipeline("{ radius: 3 diagonal, degree: 1 }", 0.001));
+  const auto wide = test::runPipeline(noisySpherePipeline("{ radius: 3 diagonal }", 0.001));
   CHECK(wide.record("mls").warnings.empty());
   const auto& noisy = wide.output("noisy").as<PointCloud>();
   const auto& moved = wide.output("mls").as<PointCloud>();
