@@ -17,16 +17,35 @@ void printPlan(const Pipeline& pipeline, std::ostream& out) {
   }
 }
 
+namespace {
+
+bool isRead(const Pipeline& pipeline, const std::string& node, const std::string& port) {
+  for (const auto& consumer : pipeline.nodes)
+    for (const auto& [input, wires] : consumer.inputs)
+      for (const auto& wire : wires)
+        if (wire.node == node && wire.port == port) return true;
+  return false;
+}
+
+void printTable(const Pipeline& pipeline, const RunResult& result, const std::string& node, const std::string& port,
+                std::ostream& out) {
+  if (!result.hasOutput(node, port) || !result.output(node, port).is<Table>()) return;
+  const PipelineNode& producer = pipeline.node(node);
+  const std::string label = producer.spec().outputs().size() > 1 ? node + "." + port : node;
+  out << '\n' << label << " (" << producer.spec().type() << "):\n\n"
+      << formatTable(result.output(node, port).as<Table>(), TableFormat::markdown);
+}
+
+}  // namespace
+
 void printResultTables(const Pipeline& pipeline, const RunResult& result, std::ostream& out) {
+  // in run order: each node's unread tables, then the tables each sink reads
   for (const auto& node : pipeline.nodes) {
+    for (const auto& port : node.spec().outputs())
+      if (!isRead(pipeline, node.id, port.name)) printTable(pipeline, result, node.id, port.name, out);
     if (!node.spec().isSink()) continue;
     for (const auto& [port, wires] : node.inputs)
-      for (const auto& wire : wires) {
-        if (!result.hasOutput(wire.node, wire.port) || !result.output(wire.node, wire.port).is<Table>()) continue;
-        const PipelineNode& producer = pipeline.node(wire.node);
-        out << '\n' << wire.node << " (" << producer.spec().type() << "):\n\n"
-            << formatTable(result.output(wire.node, wire.port).as<Table>(), TableFormat::markdown);
-      }
+      for (const auto& wire : wires) printTable(pipeline, result, wire.node, wire.port, out);
   }
 }
 

@@ -225,3 +225,26 @@ TEST_CASE("Ctrl-C during a long serial node stops it within half a second", "[cl
     CHECK(result.exitAfterInterrupt->count() < 500);
   }
 }
+
+TEST_CASE("pcflow run prints a table no node reads, as it prints the tables sinks read", "[cli]") {
+  // docs/cli.md: a Compare with no WriteTable after it still shows its table
+  pcflow::test::TempDir work;
+  pcflow::test::writeFile(work / "p.yaml", R"(pcflow: 1
+nodes:
+  torus: { type: Sample, params: { shape: torus, n: 2000, seed: 1 } }
+  knn: { type: KNN, in: { points: torus } }
+  pca: { type: PCAFrame, in: { points: torus, neighbors: knn } }
+  errors: { type: Compare, in: { estimate: pca.points, truth: torus } }
+  again: { type: Compare, in: { estimate: pca.points, truth: torus } }
+  table: { type: WriteTable, in: { table: again }, params: { path: again.md } }
+)");
+  const auto run = runCli({"run", (work / "p.yaml").string(), "--no-cache", "--progress", "none"}, {.cwd = work.path()});
+  INFO(run.err);
+  REQUIRE(run.exitCode == 0);
+  CHECK_THAT(run.out, Catch::Contains("errors (Compare):") && Catch::Contains("again (Compare):"));
+  CHECK(run.out.find("| normal | rms_angle_deg |") != run.out.rfind("| normal | rms_angle_deg |"));
+  const auto quiet = runCli({"run", (work / "p.yaml").string(), "--no-cache", "--progress", "none", "-q"},
+                            {.cwd = work.path()});
+  REQUIRE(quiet.exitCode == 0);
+  CHECK(quiet.out.find("(Compare)") == std::string::npos);
+}
