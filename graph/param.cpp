@@ -234,6 +234,31 @@ void Param::checkRange(double value) const {
   }
 }
 
+// A length as written, "0.5 spacing" or "0.5spacing", split into its number
+// and its unit: the number is the longest prefix a number parser reads
+// (after an optional '+'), so no space is needed; without one, the split is
+// at the first blank as before (and the number's error names it).
+static std::pair<std::string, std::string> splitLength(const std::string& text) {
+  const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  double ignored = 0;
+  const auto [at, error] = std::from_chars(begin, text.data() + text.size(), ignored);
+  const std::size_t split = error == std::errc() ? static_cast<std::size_t>(at - text.data()) : text.find_first_of(" \t");
+  if (split == std::string::npos) return {text, ""};
+  return {text.substr(0, split), trim(text.substr(split))};
+}
+
+// The unit as pcflow names it, for the spellings that can mean only one:
+// any case, and the plural ("2 spacings", "0.1 diagonals"); `pixels` where
+// the parameter takes pixels ("1 pixel" too). Anything else is returned
+// lowercased, for the caller to refuse.
+static std::string lengthUnitName(const std::string& written, bool pixels) {
+  const std::string unit = lowercase(written);
+  for (const std::string known : {"spacing", "diagonal", "absolute"})
+    if (unit == known || unit == known + "s") return known;
+  if (pixels && (unit == "pixels" || unit == "pixel")) return "pixels";
+  return unit;
+}
+
 double Param::parseNumber(const std::string& raw, bool integer) const {
   const std::string text = trim(raw);
   double value = 0;
@@ -303,17 +328,23 @@ ParamValue Param::parse(const ParamText& written) const {
           throw ParamError("'" + name_ + "' does not take auto", "give a number or 'N spacing'");
         return Length{0, LengthUnit::automatic};
       }
-      const auto space = text.find_first_of(" \t");
-      const std::string number = text.substr(0, space);
-      const std::string unit = space == std::string::npos ? "" : trim(text.substr(space));
+      const auto [number, written] = splitLength(text);
+      const std::string unit = lengthUnitName(written, bareUnit_ == LengthUnit::pixels);
       LengthUnit parsedUnit = bareUnit_;
       if (unit == "pixels" && bareUnit_ == LengthUnit::pixels) parsedUnit = LengthUnit::pixels;
       else if (unit == "spacing") parsedUnit = LengthUnit::spacing;
       else if (unit == "diagonal") parsedUnit = LengthUnit::diagonal;
       else if (unit == "absolute") parsedUnit = LengthUnit::absolute;
-      else if (!unit.empty())
-        throw ParamError("unknown length unit '" + unit + "'",
-                         didYouMean(unit, {"spacing", "diagonal", "absolute"}, "units"));
+      else if (!unit.empty()) {
+        std::vector<std::string> units{"spacing", "diagonal", "absolute"};
+        if (bareUnit_ == LengthUnit::pixels) units.push_back("pixels");
+        std::string closest = closestMatch(unit, units);
+        for (const auto& candidate : units)
+          if (closest.empty() && unit.size() >= 2 && candidate.rfind(unit, 0) == 0) closest = candidate;
+        throw ParamError("unknown length unit '" + written + "'",
+                         (closest.empty() ? "" : "did you mean \"" + number + " " + closest + "\"? ") + "'" + name_ +
+                             "' is " + typeDescription());
+      }
       return Length{parseNumber(number, false), parsedUnit};
     }
     default: break;

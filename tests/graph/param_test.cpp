@@ -117,14 +117,39 @@ TEST_CASE("lengths take a number with a unit, or auto where allowed", "[graph]")
   radius.allowAuto("about 30 neighbors");
   CHECK(std::get<Length>(radius.parse(scalarText("auto"))).unit == LengthUnit::automatic);
 
-  const ParamError unit = parseError(radius, scalarText("2 spacings"));
-  CHECK_THAT(unit.what(), Catch::Contains("unknown length unit 'spacings'"));
-  CHECK(unit.hint() == "did you mean \"spacing\"?");
+  const ParamError unit = parseError(radius, scalarText("2 spacng"));
+  CHECK_THAT(unit.what(), Catch::Contains("unknown length unit 'spacng'"));
+  CHECK_THAT(unit.hint(), Catch::StartsWith("did you mean \"2 spacing\"?"));
   CHECK_THAT(parseError(radius, scalarText("two spacing")).what(), Catch::Contains("expected a number"));
   CHECK_THAT(parseError(radius, scalarText("spacing")).what(), Catch::Contains("expected a number"));
   // the range applies to the number, whatever its unit
   CHECK_THAT(parseError(radius, scalarText("0 spacing")).hint(), Catch::Contains("'radius' must be > 0"));
   CHECK_THAT(parseError(radius, scalarText("-1")).what(), Catch::Contains("out of range"));
+}
+
+TEST_CASE("lengths read the spellings that can mean one thing only, and show the forms for the others", "[graph]") {
+  const Param radius = Param::length("radius").above(0).allowAuto("about 30 neighbors");
+  // no space, plurals, any case
+  CHECK(std::get<Length>(radius.parse(scalarText("0.5spacing"))) == Length{0.5, LengthUnit::spacing});
+  CHECK(std::get<Length>(radius.parse(scalarText("2 spacings"))) == Length{2, LengthUnit::spacing});
+  CHECK(std::get<Length>(radius.parse(scalarText("1e-3diagonal"))) == Length{1e-3, LengthUnit::diagonal});
+  CHECK(std::get<Length>(radius.parse(scalarText("0.1 Diagonals"))) == Length{0.1, LengthUnit::diagonal});
+  CHECK(std::get<Length>(radius.parse(scalarText("+3 Spacing"))) == Length{3, LengthUnit::spacing});
+  // an abbreviation is refused, with the full form and every accepted one
+  const ParamError diag = parseError(radius, scalarText("1 diag"));
+  CHECK_THAT(diag.what(), Catch::Contains("unknown length unit 'diag'"));
+  CHECK_THAT(diag.hint(), Catch::StartsWith("did you mean \"1 diagonal\"?") &&
+                              Catch::Contains("N | N spacing | N diagonal | auto"));
+  const ParamError glued = parseError(radius, scalarText("2sp"));
+  CHECK_THAT(glued.hint(), Catch::StartsWith("did you mean \"2 spacing\"?"));
+  const ParamError unknown = parseError(radius, scalarText("1 furlong"));
+  CHECK_THAT(unknown.hint(), Catch::StartsWith("'radius' is length") && Catch::Contains("N spacing"));
+  // pixels only where the parameter takes them
+  CHECK_THAT(parseError(radius, scalarText("3 pixels")).what(), Catch::Contains("unknown length unit 'pixels'"));
+  const Param size = Param::length("size", LengthUnit::pixels).above(0);
+  CHECK(std::get<Length>(size.parse(scalarText("3pixels"))) == Length{3, LengthUnit::pixels});
+  CHECK(std::get<Length>(size.parse(scalarText("1 pixel"))) == Length{1, LengthUnit::pixels});
+  CHECK(std::get<Length>(size.parse(scalarText("2spacing"))) == Length{2, LengthUnit::spacing});
 }
 
 TEST_CASE("a length with a diagonal bare unit reads plain numbers as fractions of the diagonal", "[graph]") {
