@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "pcflow/nodes/cloud_measures.hpp"
 
@@ -11,6 +12,20 @@ static std::string shortNumber(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
   return text;
+}
+
+// The cloud's spacing for parameter `param`, or an error that says which
+// parameter needed it and what to write instead: the estimate needs 7
+// distinct points (geometry/neighborhoods/spacing.hpp), which a small cloud
+// may not have.
+static double spacingFor(const std::string& param, const std::string& written, const PointCloud& cloud) {
+  try {
+    return cloudSpacing(cloud);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("parameter '" + param + "' is " + written + ", but the spacing of this cloud of " +
+                                std::to_string(cloud.size()) + " points is undefined (" + e.what() + "); give '" +
+                                param + "' an absolute length or N diagonal");
+  }
 }
 
 double resolveLength(NodeContext& context, std::string_view name, const PointCloud& cloud,
@@ -24,7 +39,7 @@ double resolveLength(NodeContext& context, std::string_view name, const PointClo
     case LengthUnit::pixels:
       throw std::logic_error("parameter '" + param + "' is in pixels: the caller converts it");
     case LengthUnit::spacing: {
-      const double spacing = cloudSpacing(cloud);
+      const double spacing = spacingFor(param, "'" + length.text() + "'", cloud);
       context.note("spacing", shortNumber(spacing));
       value = length.value * spacing;
       break;
@@ -37,7 +52,14 @@ double resolveLength(NodeContext& context, std::string_view name, const PointClo
     }
     case LengthUnit::automatic:
       if (!autoRule) throw std::logic_error("parameter '" + param + "' has no auto rule");
-      value = autoRule();
+      // an auto rule measures the cloud: its spacing, for the nodes that have one
+      try {
+        value = autoRule();
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("parameter '" + param + "' is auto, which needs the cloud's spacing, undefined for " +
+                                    std::to_string(cloud.size()) + " points (" + e.what() + "); give '" + param +
+                                    "' an absolute length or N diagonal");
+      }
       break;
   }
   context.note(param, length.unit == LengthUnit::automatic ? shortNumber(value) + " (auto)"

@@ -63,3 +63,33 @@ nodes:
   CHECK(result.output("grown").as<Neighbors>().indices ==
         grownAll(sample.positions(), {.radius = radius, .kSeed = 6}).indices);
 }
+
+TEST_CASE("a length in spacings on a cloud too small for a spacing names the node, the parameter and the remedy",
+          "[nodes][lengths]") {
+  // the spacing estimate needs 7 distinct points: 5 have none
+  const std::string sample = "  s: { type: Sample, params: { shape: sphere, n: 5, seed: 1 } }\n";
+  const std::string mls = test::runError("pcflow: 1\nnodes:\n" + sample + R"(  knn: { type: KNN, in: { points: s }, params: { k: 4 } }
+  mls: { type: MLSProject, in: { points: s, neighbors: knn }, params: { radius: 1 spacing } }
+)");
+  CHECK_THAT(mls, Catch::Contains("'mls' (MLSProject)") && Catch::Contains("parameter 'radius' is '1 spacing'") &&
+                      Catch::Contains("cloud of 5 points") &&
+                      Catch::Contains("give 'radius' an absolute length or N diagonal"));
+  const std::string graph = test::runError("pcflow: 1\nnodes:\n" + sample +
+                                           "  g: { type: RadiusGraph, in: { points: s } }\n");
+  CHECK_THAT(graph, Catch::Contains("'g' (RadiusGraph)") && Catch::Contains("parameter 'radius' is auto") &&
+                        Catch::Contains("give 'radius' an absolute length or N diagonal"));
+  const std::string denoise = test::runError("pcflow: 1\nnodes:\n" + sample + R"(  g: { type: RadiusGraph, in: { points: s }, params: { radius: 0.5 diagonal } }
+  rd: { type: RobustDenoise, in: { points: s, neighbors: g } }
+)");
+  CHECK_THAT(denoise, Catch::Contains("'rd' (RobustDenoise)") && Catch::Contains("parameter 'sigma_g' is '1 spacing'") &&
+                          Catch::Contains("give 'sigma_g' an absolute length or N diagonal"));
+  // 10 points have a spacing: the defaults run
+  const auto ten = test::runPipeline(R"(pcflow: 1
+nodes:
+  s: { type: Sample, params: { shape: sphere, n: 10, seed: 1 } }
+  g: { type: RadiusGraph, in: { points: s } }
+  knn: { type: KNN, in: { points: s }, params: { k: 9 } }
+  mls: { type: MLSProject, in: { points: s, neighbors: knn }, params: { radius: 2 spacing } }
+)");
+  CHECK(ten.output("mls").as<PointCloud>().size() == 10);
+}
