@@ -96,14 +96,26 @@ FitStatus HeightFieldFit::finalize() {
   return status_;
 }
 
+namespace {
+
+using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, HeightFieldFit::maxCoefficients,
+                            HeightFieldFit::maxCoefficients>;
+using BlockColumn = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, HeightFieldFit::maxCoefficients, 1>;
+
+// (Phi^T W Phi)^-1 e_0 by the factorisation finalize() accepted (of the
+// matrix scaled to unit trace)
+template <typename Matrix>
+BlockColumn heightFunctional(const Matrix& normalMatrix, int count) {
+  const double trace = normalMatrix.topLeftCorner(count, count).trace();
+  const Block m = normalMatrix.topLeftCorner(count, count) / trace;
+  return Eigen::LLT<Block>(m).solve(BlockColumn::Unit(count, 0)) / trace;
+}
+
+}  // namespace
+
 double HeightFieldFit::heightNoiseGain(std::span<const Vec3> points, std::span<const double> weights) const {
   const int count = coefficientCount(degree_);
-  using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, maxCoefficients, maxCoefficients>;
-  using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxCoefficients, 1>;
-  // (Phi^T W Phi)^-1 e_0 by the factorisation finalize() accepted
-  const double trace = normalMatrix_.topLeftCorner(count, count).trace();
-  const Block m = normalMatrix_.topLeftCorner(count, count) / trace;
-  const Column functional = Eigen::LLT<Block>(m).solve(Column::Unit(count, 0)) / trace;
+  const BlockColumn functional = heightFunctional(normalMatrix_, count);
   double sum = 0;
   for (std::size_t j = 0; j < points.size(); ++j) {
     const double w = weights[j];
@@ -115,6 +127,10 @@ double HeightFieldFit::heightNoiseGain(std::span<const Vec3> points, std::span<c
     sum += l * l;
   }
   return std::sqrt(sum);
+}
+
+double HeightFieldFit::heightNoiseGainBound() const {
+  return std::sqrt(std::max(heightFunctional(normalMatrix_, coefficientCount(degree_))[0], 0.0));
 }
 
 // In scaled coordinates (u~ = u / s, h~ = h / s): h = s h~, h_u = h~_u~,

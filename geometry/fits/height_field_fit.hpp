@@ -83,6 +83,10 @@ class HeightFieldFit {
   // amplifies it (a near-interpolating fit). `points` and `weights`: those
   // given to add(). Requires a finalize() that did not return undefined.
   double heightNoiseGain(std::span<const Vec3> points, std::span<const double> weights) const;
+  // sqrt(e_0^T (Phi^T W Phi)^-1 e_0), with no pass over the points: an upper
+  // bound of heightNoiseGain when every weight is at most 1 (then
+  // Phi^T W^2 Phi <= Phi^T W Phi). Same requirement.
+  double heightNoiseGainBound() const;
   // The fitted surface's unit normal at (0, 0), on the side of the frame's
   // normal.
   Vec3 surfaceNormal() const;

@@ -284,7 +284,9 @@ MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& que
   }
   // A fit that does not reduce the neighbors' noise, or moves the point out of the
   // ball they lie in, says less about the surface than the point itself.
-  if (!(fit.heightNoiseGain(offsets, weights) < 1)) {
+  // (theta <= 1, so the bound holds and spares the pass over the neighbors
+  // where it is below 1: nearly everywhere with enough neighbors)
+  if (!(fit.heightNoiseGainBound() < 1) && !(fit.heightNoiseGain(offsets, weights) < 1)) {
     result.cause = MlsUndefinedCause::noNoiseReduction;
     return result;
   }

@@ -416,6 +416,8 @@ TEST_CASE("MLS height noise gain equals the Gauss-Markov gain of the weighted fi
       }
       REQUIRE(fit.finalize() != FitStatus::undefined);
       CHECK(fit.heightNoiseGain(neighbors, weights) == Approx(heightNoiseGain(neighbors, query, degree)).epsilon(1e-9));
+      // weights <= 1: the bound holds
+      CHECK(fit.heightNoiseGain(neighbors, weights) <= fit.heightNoiseGainBound());
     }
   }
 }
