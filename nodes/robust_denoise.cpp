@@ -59,12 +59,11 @@ static NodeSpec robustDenoiseSpec() {
 }
 
 // The moved cloud with the node's columns, whichever method moved it.
+// `undefinedWhy`: the warning's reason for the points left where they were.
 static PointCloud movedCloud(NodeContext& context, const PointCloud& cloud, std::vector<Vec3> position,
                              std::vector<double> displacement, std::vector<Vec3> normal,
-                             const std::vector<FitStatus>& normalStatus) {
-  Column status = fitStatusColumn(context, "normal_status", normalStatus, "normals",
-                                  "too few or collinear neighbors: those points stayed where they were, their "
-                                  "normal is zero");
+                             const std::vector<FitStatus>& normalStatus, const std::string& undefinedWhy) {
+  Column status = fitStatusColumn(context, "normal_status", normalStatus, "normals", undefinedWhy);
   PointCloud moved = cloud.withPositions(std::move(position))
                          .with(Column::scalars("displacement", std::move(displacement)))
                          .with(Column::vectors("normal", std::move(normal)))
@@ -88,7 +87,9 @@ static void runMlsMethod(NodeContext& context, const PointCloud& cloud, const Ne
     context.warn(std::to_string(projected.emptyNeighborhoods) + " of " + std::to_string(cloud.size()) +
                  " points have no neighbors: left where they are");
   context.set("points", movedCloud(context, cloud, std::move(projected.positions), std::move(projected.displacement),
-                                   std::move(projected.normal), projected.status));
+                                   std::move(projected.normal), projected.status,
+                                   "those points stayed where they were, their normal is zero: " +
+                                       describeUndefined(projected)));
 }
 
 static void runRobustDenoise(NodeContext& context) {
@@ -111,7 +112,9 @@ static void runRobustDenoise(NodeContext& context) {
                    " points had too few or collinear neighbors in pass " + std::to_string(pass + 1) +
                    " and stayed where they were in it");
   context.set("points", movedCloud(context, cloud, std::move(result.position), std::move(result.displacement),
-                                   std::move(result.normal), result.status));
+                                   std::move(result.normal), result.status,
+                                   "too few or collinear neighbors: those points stayed where they were, their "
+                                   "normal is zero"));
 }
 
 void addRobustDenoise(Registry& registry) { registry.add(robustDenoiseSpec(), runRobustDenoise); }
