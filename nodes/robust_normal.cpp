@@ -16,7 +16,7 @@ static NodeSpec robustNormalSpec() {
   return NodeSpec("RobustNormal", "Robust normals by an M-estimator: iteratively reweighted second moments "
                                   "(Mederos et al. 2003, eq. 5)")
       .category("frames")
-      .version(1)
+      .version(2)
       .input("points", typeOf<PointCloud>())
       .input("neighbors", typeOf<Neighbors>(),
              {.doc = "built on `points`; the paper's: RadiusGraph with `mode: grown`, `k_seed: 8`, radius sigma_w"})
@@ -32,6 +32,10 @@ static NodeSpec robustNormalSpec() {
       .param(Param::integer("iterations").def(5).min(1).max(100).doc(
           "solves of M(n_k) n_{k+1} = λ n_{k+1} from n_0 = 0, the first giving the plain second moments' normal; "
           "stops early once the normal turns by less than 1e-10 rad"))
+      .param(Param::boolean("split_starts").def(true).doc(
+          "also iterate from the normals of the two halves of the neighborhood on either side of the point (split "
+          "across the plain moments' middle axis) and keep the lowest F: near a sharp edge the iteration from the "
+          "plain moments alone settles between the faces (docs/design-notes.md); false: the paper's n_0 = 0 only"))
       .param(Param::boolean("newton").def(false).doc(
           "then minimise F by Newton's method on the sphere (Algorithm 4.1), damped as docs/design-notes.md says"))
       .doc("The normal n minimises F(n) = Σ g(n·(q − r)) w(|q − r|) over the neighbors q of each point r, with "
@@ -47,6 +51,7 @@ static void runRobustNormal(NodeContext& context) {
   const RobustNormalOptions options{.sigmaG = resolveLength(context, "sigma_g", cloud),
                                     .sigmaW = resolveLength(context, "sigma_w", cloud),
                                     .iterations = static_cast<int>(context.integer("iterations")),
+                                    .splitStarts = context.boolean("split_starts"),
                                     .newton = context.boolean("newton")};
   RobustNormals result = robustNormals(cloud.positions(), neighbors, options, context.progress(cloud.size()));
   Column status = fitStatusColumn(context, "normal_status", result.status, "normals",

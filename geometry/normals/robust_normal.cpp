@@ -27,6 +27,7 @@ void RobustNeighborhood::init(const Vec3& r, double sigmaG, double sigmaW) {
   r_ = r;
   sigmaG_ = sigmaG;
   halfInvSqSigmaG_ = 0.5 / (sigmaG * sigmaG);
+  sigmaW_ = sigmaW;
   halfInvSqSigmaW_ = 0.5 / (sigmaW * sigmaW);
   offsets_.clear();
   weights_.clear();
@@ -70,8 +71,7 @@ Mat3 RobustNeighborhood::weightedMoments(const Vec3& n) const {
   return m;
 }
 
-bool RobustNeighborhood::eigenStep(const Vec3& n, Vec3& next) const {
-  const Mat3 m = weightedMoments(n);
+bool RobustNeighborhood::smallestEigenvector(const Mat3& m, const Vec3& side, Vec3& smallest, Vec3* middle) {
   if (!m.allFinite()) return false;
   // compute(), not computeDirect(): the closed-form roots lose the smallest
   // eigenvector on flat neighborhoods (lambda0 << lambda2), the case that
@@ -80,16 +80,17 @@ bool RobustNeighborhood::eigenStep(const Vec3& n, Vec3& next) const {
   if (solver.info() != Eigen::Success) return false;
   const Vec3& lambda = solver.eigenvalues();
   if (!(lambda[1] > degenerateSpread * lambda[2])) return false;
-  const Vec3 smallest = solver.eigenvectors().col(0);
-  next = smallest.dot(n) < 0 ? Vec3(-smallest) : smallest;
+  const Vec3 column = solver.eigenvectors().col(0);
+  smallest = column.dot(side) < 0 ? Vec3(-column) : column;
+  if (middle) *middle = solver.eigenvectors().col(1);
   return true;
 }
 
-FitStatus RobustNeighborhood::robustNormal(const RobustNormalOptions& options, Vec3& normal) const {
-  normal.setZero();
-  if (offsets_.size() < minNeighbors) return FitStatus::undefined;
-  Vec3 n;
-  if (!eigenStep(Vec3::Zero(), n)) return FitStatus::undefined;  // eq. 5 from n_0 = 0
+bool RobustNeighborhood::eigenStep(const Vec3& n, Vec3& next) const {
+  return smallestEigenvector(weightedMoments(n), n, next);
+}
+
+Vec3 RobustNeighborhood::eigenIteration(Vec3 n, const RobustNormalOptions& options) const {
   for (int k = 1; k < options.iterations; ++k) {
     Vec3 next;
     // a degenerate M(n_k) (the heights' weights all but vanish) keeps n_k
@@ -97,6 +98,73 @@ FitStatus RobustNeighborhood::robustNormal(const RobustNormalOptions& options, V
     const bool settled = (next - n).norm() < options.angleTolerance;
     n = next;
     if (settled) break;
+  }
+  return n;
+}
+
+void RobustNeighborhood::halfNormals(const Vec3& axis, Vec3 (&normals)[2], bool (&found)[2]) const {
+  // per half: sum w, sum w d, sum w d d^T (r itself, d = 0, in neither)
+  double weight[2] = {0, 0};
+  std::size_t count[2] = {0, 0};
+  Vec3 first[2] = {Vec3::Zero(), Vec3::Zero()};
+  Mat3 second[2] = {Mat3::Zero(), Mat3::Zero()};
+  for (std::size_t j = 0; j < offsets_.size(); ++j) {
+    const Vec3& d = offsets_[j];
+    const double along = d.dot(axis);
+    if (along == 0) continue;
+    const int half = along > 0 ? 0 : 1;
+    weight[half] += weights_[j];
+    ++count[half];
+    first[half] += weights_[j] * d;
+    second[half].noalias() += weights_[j] * (d * d.transpose());
+  }
+  for (int half = 0; half < 2; ++half) {
+    found[half] = false;
+    if (count[half] < minNeighbors || !(weight[half] > 0)) continue;
+    const Vec3 centroid = first[half] / weight[half];
+    const Mat3 covariance = second[half] / weight[half] - centroid * centroid.transpose();
+    if (!covariance.allFinite()) continue;
+    // a start only, which eq. 5 refines: the closed-form roots suffice
+    Eigen::SelfAdjointEigenSolver<Mat3> solver;
+    solver.computeDirect(covariance, Eigen::ComputeEigenvectors);
+    const Vec3& lambda = solver.eigenvalues();
+    if (!(lambda[1] > degenerateSpread * lambda[2])) continue;
+    normals[half] = solver.eigenvectors().col(0);
+    found[half] = normals[half].allFinite();
+  }
+}
+
+FitStatus RobustNeighborhood::robustNormal(const RobustNormalOptions& options, Vec3& normal) const {
+  normal.setZero();
+  if (offsets_.size() < minNeighbors) return FitStatus::undefined;
+  Vec3 first, middleAxis;
+  // eq. 5 from n_0 = 0: the plain second moments M(0)
+  if (!smallestEigenvector(weightedMoments(Vec3::Zero()), Vec3::Zero(), first, &middleAxis))
+    return FitStatus::undefined;
+  Vec3 n = eigenIteration(first, options);
+  if (options.splitStarts) {
+    // Near an edge M(0) mixes both faces: its smallest eigenvector tilts
+    // towards their bisector and its middle one points across the edge, so
+    // the half of the neighborhood away from the edge lies on r's face. The
+    // lowest F of the three stationary points is the dominant plane.
+    // A start within sigma_g / sigma_w radians of n moves no height by more
+    // than sigma_g within sigma_w of r: the weights Psi_g that eq. 5 starts
+    // from are those n already settled with, the basin n's own. Skipping it
+    // spares the iterations on faces, where every half agrees.
+    const double sameBasin = std::cos(sigmaG_ / sigmaW_);
+    Vec3 halves[2];
+    bool found[2];
+    halfNormals(middleAxis, halves, found);
+    double lowest = objective(n, 0);
+    for (int half = 0; half < 2; ++half) {
+      if (!found[half] || std::abs(halves[half].dot(n)) > sameBasin) continue;
+      const Vec3 candidate = eigenIteration(halves[half], options);
+      const double value = objective(candidate, 0);
+      if (value < lowest) {
+        lowest = value;
+        n = candidate;
+      }
+    }
   }
   if (options.newton) n = newtonNormal(n, 0, options.newtonIterations, options.angleTolerance);
   normal = n;

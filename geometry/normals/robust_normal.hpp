@@ -20,6 +20,16 @@
 // from n_0 = 0, for which M(0) is the plain second-moment matrix about r.
 // F(n_k) decreases (Lemma 2). Optionally, Newton's method on the sphere
 // (Algorithm 3.2 in the form of 4.1) then polishes the stationary point.
+//
+// Several starts (a deviation from the paper's single n_0 = 0, see
+// docs/design-notes.md): near a sharp edge the iteration from the plain
+// moments settles on a plane between the two faces, a local minimum of F.
+// With splitStarts it also starts from the normals of the two halves of the
+// neighborhood on either side of r across the plain moments' middle axis
+// (one half lies on r's face when r is near an edge) and keeps the
+// stationary point of lowest F: the dominant plane, as robust estimation
+// intends. A half's start within sigma_g / sigma_w rad of the first
+// stationary point lies in its basin and is skipped.
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -43,6 +53,9 @@ struct RobustNormalOptions {
   // Early stop of eq. 5's iteration, and of Newton's: a step that turns the
   // normal by less than this many radians ends it.
   double angleTolerance = 1e-10;
+  // Also iterate eq. 5 from the two half-neighborhood normals and keep the
+  // lowest F (see above); false: the paper's single start n_0 = 0.
+  bool splitStarts = true;
   // Refine the eq. 5 normal by Newton's method on S^2 (Algorithm 4.1).
   bool newton = false;
   // Newton steps at most.
@@ -87,10 +100,12 @@ class RobustNeighborhood {
   // degenerate (see degenerateSpread): too few heights keep a weight.
   bool eigenStep(const Vec3& n, Vec3& next) const;
 
-  // The robust normal at t = 0: eq. 5 from n_0 = 0 for options.iterations
-  // solves or until it stops turning, then Newton if options.newton.
-  // undefined (normal zero) with fewer than minNeighbors neighbors or a
-  // degenerate M(0); unstable with fewer than stableNeighbors.
+  // The robust normal at t = 0: eq. 5 from n_0 = 0 (and, with
+  // options.splitStarts, from the half-neighborhood normals, keeping the
+  // lowest F) for options.iterations solves or until it stops turning, then
+  // Newton if options.newton. undefined (normal zero) with fewer than
+  // minNeighbors neighbors or a degenerate M(0); unstable with fewer than
+  // stableNeighbors.
   FitStatus robustNormal(const RobustNormalOptions& options, Vec3& normal) const;
 
   // Newton's method on S^2 for n -> f(n, t) from n (Algorithm 4.1), damped
@@ -113,6 +128,18 @@ class RobustNeighborhood {
  private:
   // Psi_g(x) = exp(-x^2 / (2 sigma_g^2)).
   double psiG(double x) const;
+  // Eq. 5 from the unit normal n (the first solve already done), for
+  // iterations - 1 more solves or until it stops turning.
+  Vec3 eigenIteration(Vec3 n, const RobustNormalOptions& options) const;
+  // The smallest eigenvector of the weighted covariance (about their own
+  // weighted centroid) of each half of the offsets, split by the sign of
+  // d . axis; false for a half with fewer than minNeighbors offsets or a
+  // degenerate spread (a line or a point).
+  void halfNormals(const Vec3& axis, Vec3 (&normals)[2], bool (&found)[2]) const;
+  // The smallest eigenvector of the symmetric m, turned to the side of
+  // `side` (of no side when zero), and the middle one if asked; false where
+  // m is not finite or degenerate (see degenerateSpread).
+  static bool smallestEigenvector(const Mat3& m, const Vec3& side, Vec3& smallest, Vec3* middle = nullptr);
   // f(n, t) with its Euclidean gradient and Hessian in n, from one
   // exponential a neighbor (f through 1 - Psi_g: exact to rounding of the
   // sum, which is all Newton's comparisons resolve).
@@ -120,6 +147,7 @@ class RobustNeighborhood {
 
   Vec3 r_ = Vec3::Zero();
   double sigmaG_ = 1;
+  double sigmaW_ = 1;
   double halfInvSqSigmaG_ = 0.5;  // 1 / (2 sigma_g^2)
   double halfInvSqSigmaW_ = 0.5;  // 1 / (2 sigma_w^2)
   std::vector<Vec3> offsets_;     // d = q - r

@@ -1,5 +1,6 @@
 #include "pcflow/geometry/smoothing/robust_denoise.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -11,7 +12,7 @@
 namespace pcflow {
 namespace {
 
-void checkOptions(const RobustDenoiseOptions& options, std::size_t pointCount) {
+void checkOptions(const RobustDenoiseOptions& options) {
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
     throw std::invalid_argument("robust denoise: the tolerance must be a positive finite length, got " +
                                 std::to_string(options.tolerance));
@@ -23,10 +24,9 @@ void checkOptions(const RobustDenoiseOptions& options, std::size_t pointCount) {
                                 std::to_string(options.normalIterations));
   if (options.passes < 1)
     throw std::invalid_argument("robust denoise: passes must be 1 or more, got " + std::to_string(options.passes));
-  if (options.passes > 1 && (options.kSeed == 0 || options.kSeed >= pointCount))
+  if (options.passes > 1 && options.kSeed == 0)
     throw std::invalid_argument("robust denoise: the passes after the first grow neighborhoods by steps to k_seed "
-                                "nearest neighbors, which must be 1 to the cloud's size - 1 (" +
-                                std::to_string(pointCount - 1) + "), got " + std::to_string(options.kSeed));
+                                "nearest neighbors, which must be 1 or more, got 0");
 }
 
 // Algorithm 3.1 at one point; the status of its neighborhood. Where that is
@@ -68,9 +68,13 @@ RobustDenoised robustDenoise(Positions points, const NeighborLists& neighbors, c
                              const ProgressFn& progress) {
   checkRobustInputs("robust denoise", points, neighbors, options.sigmaG, options.sigmaW);
   const std::size_t n = points.size();
-  checkOptions(options, n);
-  const RobustNormalOptions normalOptions{
-      .sigmaG = options.sigmaG, .sigmaW = options.sigmaW, .iterations = options.normalIterations};
+  checkOptions(options);
+  const RobustNormalOptions normalOptions{.sigmaG = options.sigmaG,
+                                          .sigmaW = options.sigmaW,
+                                          .iterations = options.normalIterations,
+                                          .splitStarts = options.splitStarts};
+  // a cloud's n - 1 other points are all the nearest neighbors there are
+  const std::size_t kSeed = std::min(options.kSeed, n - 1);
 
   RobustDenoised result;
   result.normal.resize(n);
@@ -80,7 +84,7 @@ RobustDenoised robustDenoise(Positions points, const NeighborLists& neighbors, c
   NeighborLists grown;
   for (int pass = 0; pass < options.passes; ++pass) {
     if (pass > 0)
-      grown = grownAll(current, {.radius = options.sigmaW, .kSeed = options.kSeed, .includeSelf = true}, progress);
+      grown = grownAll(current, {.radius = options.sigmaW, .kSeed = kSeed, .includeSelf = true}, progress);
     const NeighborLists& lists = pass == 0 ? neighbors : grown;
     // reads `current` only, writes `next`: no point sees another's move
     parallelFor(
@@ -99,7 +103,10 @@ RobustDenoised robustDenoise(Positions points, const NeighborLists& neighbors, c
   }
 
   result.displacement.resize(n);
-  for (std::size_t i = 0; i < n; ++i) result.displacement[i] = (current[i] - points[i]).dot(result.normal[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 move = current[i] - points[i];
+    result.displacement[i] = move.dot(result.normal[i]) < 0 ? -move.norm() : move.norm();
+  }
   result.position = std::move(current);
   return result;
 }

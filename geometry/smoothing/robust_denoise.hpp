@@ -46,19 +46,25 @@ struct RobustDenoiseOptions {
   int maxIterations = 20;
   // Eq. 5 solves for the first normal (RobustNormalOptions::iterations).
   int normalIterations = 5;
+  // The first normal also from the half-neighborhood starts, keeping the
+  // lowest F (RobustNormalOptions::splitStarts): what keeps sharp edges.
+  bool splitStarts = true;
   // The whole filter this many times. Pass 1 uses the given neighbor lists;
   // each later pass grows fresh ones on the positions the pass before made
   // (radius sigma_w, kSeed steps: §3, geometry/neighborhoods/grown_neighborhoods.hpp).
   int passes = 1;
+  // At least 1. On a cloud of n <= kSeed points the steps go to all n - 1
+  // others, which is what a larger kSeed would give there.
   std::size_t kSeed = 8;
 };
 
 // One entry per point.
 struct RobustDenoised {
   std::vector<Vec3> position;
-  // (position - input position) . normal: the signed move t along the
-  // normal, so that position = input + displacement * normal after one
-  // pass. After several, the total move's component along the last normal.
+  // The total signed move: |position - input position|, with the sign of
+  // (position - input position) . normal. After one pass that is t, and
+  // position = input + displacement * normal; after several, the move's
+  // length (each pass moves along its own normal).
   std::vector<double> displacement;
   // The last pass's n: unit, unoriented; zero where undefined.
   std::vector<Vec3> normal;
@@ -75,8 +81,8 @@ struct RobustDenoised {
 // Progress counts points: n per pass, and n for each of the passes - 1
 // neighborhood rebuilds. std::invalid_argument for the inputs
 // checkRobustInputs rejects, a tolerance that is not positive and finite,
-// maxIterations, normalIterations or passes below 1, or kSeed 0 or not
-// smaller than the cloud when passes > 1.
+// maxIterations, normalIterations or passes below 1, or kSeed 0 when
+// passes > 1.
 RobustDenoised robustDenoise(Positions points, const NeighborLists& neighbors, const RobustDenoiseOptions& options,
                              const ProgressFn& progress = {});
 

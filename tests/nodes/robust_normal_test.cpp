@@ -68,3 +68,37 @@ nodes:
     CHECK_THROWS_WITH(loadPipelineText(yaml, test::testRegistry()), Catch::Contains(std::string(bad).substr(0, 7)));
   }
 }
+
+TEST_CASE("RobustNormal: split_starts keeps a cube's faces near its edges, false is the paper's single start",
+          "[nodes][robust_normal]") {
+  // CAD settings (sigma_g = spacing / 4, sigma_w = 4 spacing) on a cube with
+  // noise 0.05 spacing: RMS normal error within 2 spacing of an edge,
+  // measured 26.1 degrees with the split starts, 38.2 without; bound 0.8 of it.
+  auto nearEdgeError = [](const char* splitStarts) {
+    const auto result = test::runPipeline(std::string(R"(pcflow: 1
+nodes:
+  s: { type: Sample, params: { shape: cube, n: 30000, seed: 5 } }
+  noisy: { type: AddNoise, in: { points: s }, params: { position_sigma: 0.05 spacing, seed: 6 } }
+  grown: { type: RadiusGraph, in: { points: noisy }, params: { radius: 4 spacing, mode: grown, k_seed: 8 } }
+  robust:
+    type: RobustNormal
+    in: { points: noisy, neighbors: grown }
+    params: { sigma_g: 0.25 spacing, sigma_w: 4 spacing, split_starts: )") + splitStarts + " }\n");
+    const auto& cloud = result.output("robust").as<PointCloud>();
+    const auto normals = cloud.vectors("normal"), truth = cloud.vectors("truth.normal");
+    const auto edgeDistance = cloud.scalars("truth.edge_distance");
+    const double spacing = 2 * std::sqrt(6.0 / 30000);
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (edgeDistance[i] >= 2 * spacing) continue;
+      const double error = test::angleDegrees(normals[i], truth[i]);
+      sum += error * error;
+      ++count;
+    }
+    return std::sqrt(sum / static_cast<double>(count));
+  };
+  const double split = nearEdgeError("true"), single = nearEdgeError("false");
+  INFO("RMS normal error within 2 spacing of an edge: split starts " << split << ", n_0 = 0 only " << single);
+  CHECK(split < 0.8 * single);
+}

@@ -104,13 +104,13 @@ TEST_CASE("robust normal: near a cube's edges it keeps the face, where PCA avera
   // radius 3 h. A point 1 h to 3 h from an edge has a PCA disk straddling
   // both faces, which tilts its normal towards their bisector; the
   // M-estimator gives the other face's points, whose heights are many
-  // sigma_g, almost no weight. Measured RMS error in that band: 8.2 degrees
-  // robust, 14.3 PCA. Bound: 0.7 of PCA's and 11 degrees.
-  // Within 1 h of the edge the plane through r fits both faces nearly as
-  // well (r lies on both, to within the noise and sigma_g), and the
-  // eigen-iteration from the plain moments often settles near the bisector
-  // (a local minimum of F): there neither estimator is right (about 50
-  // degrees RMS for both), which docs/design-notes.md records.
+  // sigma_g, almost no weight. Measured RMS error in that band: 4.2 degrees
+  // robust (8.2 from n_0 = 0 only), 14.3 PCA. Bound: 0.7 of PCA's and 11
+  // degrees. Within 1 h of the edge the plane through r fits both faces
+  // nearly as well (r lies on both, to within the noise and sigma_g), and the
+  // eigen-iteration from the plain moments alone often settles near the
+  // bisector (a local minimum of F); the split starts' test below scores
+  // that band.
   const auto cube = test::noisyCube(10000, 1, 0.001, 5);
   const double spacing = 0.02;
   const NeighborLists lists = grownAll(cube.points, {.radius = 3 * spacing});
@@ -257,4 +257,50 @@ TEST_CASE("robust normal: bad input gets a clear error", "[robust_normal]") {
                     Catch::Contains("point 17 has a non-finite coordinate"));
   const std::vector<Vec3> fewer(plane.points.begin(), plane.points.end() - 1);
   CHECK_THROWS_WITH(robustNormals(fewer, lists, {.sigmaG = 1, .sigmaW = 1}), Catch::Contains("the cloud has 49"));
+}
+
+TEST_CASE("robust normal: within 2 h of a cube's edges the split starts pick a face", "[robust_normal]") {
+  // 6 x 10000 points on [-1, 1]^3, spacing h = 0.02, noise 0.05 h along the
+  // normals; sigma_g = h / 4, sigma_w = 4 h, neighborhoods of radius 4 h.
+  // From the plain moments alone (n_0 = 0) eq. 5 settles between the two
+  // faces for most points within 2 h of an edge; started also from the
+  // half-neighborhood normals it keeps the face's plane, the lowest F.
+  // Measured RMS error within 2 h: split starts 25.2 degrees, n_0 = 0 only
+  // 36.8, PCA 32.1; 1 h to 2 h: 4.4, 16.8 and 23.9 (within 1 h the split
+  // starts pick a face too, the other one for a part of the points, whose
+  // error is then 90 degrees). Bounds: 28 degrees and 0.85 of PCA's within
+  // 2 h, 6 degrees from 1 h to 2 h.
+  const auto cube = test::noisyCube(10000, 1, 0.001, 23);
+  const double spacing = 0.02;
+  const NeighborLists lists = grownAll(cube.points, {.radius = 4 * spacing});
+  const RobustNormalOptions options{.sigmaG = spacing / 4, .sigmaW = 4 * spacing};
+  RobustNormalOptions plainStart = options;
+  plainStart.splitStarts = false;
+  const RobustNormals split = robustNormals(cube.points, lists, options);
+  const RobustNormals plain = robustNormals(cube.points, lists, plainStart);
+  const PcaFrames pca = pcaFrames(cube.points, lists, {.tangentFrames = false});
+  double near[3] = {0, 0, 0}, band[3] = {0, 0, 0};
+  std::size_t nearCount = 0, bandCount = 0;
+  for (std::size_t i = 0; i < cube.points.size(); ++i) {
+    if (cube.edgeDistance[i] >= 2 * spacing) continue;
+    const double errors[3] = {angleDegrees(split.normal[i], cube.normal[i]),
+                              angleDegrees(plain.normal[i], cube.normal[i]),
+                              angleDegrees(pca.normal[i], cube.normal[i])};
+    ++nearCount;
+    const bool inBand = cube.edgeDistance[i] >= spacing;
+    bandCount += inBand;
+    for (int e = 0; e < 3; ++e) {
+      near[e] += errors[e] * errors[e];
+      if (inBand) band[e] += errors[e] * errors[e];
+    }
+  }
+  auto rmsOf = [](double sum, std::size_t count) { return std::sqrt(sum / static_cast<double>(count)); };
+  INFO("RMS normal error within 2 h: split starts " << rmsOf(near[0], nearCount) << ", n_0 = 0 only "
+                                                    << rmsOf(near[1], nearCount) << ", PCA " << rmsOf(near[2], nearCount)
+                                                    << "; 1 h to 2 h: " << rmsOf(band[0], bandCount) << ", "
+                                                    << rmsOf(band[1], bandCount) << ", " << rmsOf(band[2], bandCount));
+  CHECK(nearCount > 4000);
+  CHECK(rmsOf(near[0], nearCount) < 28);
+  CHECK(rmsOf(near[0], nearCount) < 0.85 * rmsOf(near[2], nearCount));
+  CHECK(rmsOf(band[0], bandCount) < 6);
 }

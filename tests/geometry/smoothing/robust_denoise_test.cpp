@@ -162,9 +162,10 @@ TEST_CASE("robust denoise: a cube's edges stay sharp where the plane projection 
   // inside the edge; the M-estimator fits the point's own face. Scored: the
   // exact distance to the cube, and the normal's angle to the face's (1 h to
   // 3 h from the edge; nearer, see the robust normal test). Measured: RMS
-  // distance within 2 h of an edge, noisy 0.098 h, mederos 0.087 h, MCM
-  // projection (one step, the same radius) 0.40 h; RMS normal error 7.7
-  // degrees against PCA's 14.9; on the faces 0.21 sigma.
+  // distance within 2 h of an edge, noisy 0.098 h, mederos 0.077 h (0.087 h
+  // from n_0 = 0 only), MCM projection (one step, the same radius) 0.40 h;
+  // RMS normal error 4.6 degrees (7.7 from n_0 = 0 only) against PCA's
+  // 14.9; on the faces 0.21 sigma.
   const double spacing = 0.02, sigma = 0.1 * spacing;
   const auto cube = test::noisyCube(10000, 1, sigma, 15);
   const NeighborLists lists = grownAll(cube.points, {.radius = 3 * spacing});
@@ -253,11 +254,72 @@ TEST_CASE("robust denoise: passes rerun the filter on neighborhoods grown on the
   const RobustDenoised second = robustDenoise(first.position, grownAll(first.position, {.radius = 0.1, .kSeed = 8}), one);
   const RobustDenoised both = robustDenoise(cube.points, grownAll(cube.points, {.radius = 0.2}), two);
   REQUIRE(both.unmoved.size() == 2);
+  std::size_t turned = 0;
   for (std::size_t i = 0; i < cube.points.size(); ++i) {
     REQUIRE(both.position[i] == second.position[i]);
     REQUIRE(both.normal[i] == second.normal[i]);
-    REQUIRE(both.displacement[i] == Approx((second.position[i] - cube.points[i]).dot(second.normal[i])).margin(1e-15));
+    // displacement is the total move, signed by the last normal: the move
+    // of the second pass is along its own normal, so the total one is not
+    // along either, and its component along the last normal is shorter
+    const Vec3 move = second.position[i] - cube.points[i];
+    const double along = move.dot(second.normal[i]);
+    REQUIRE(both.displacement[i] == (along < 0 ? -move.norm() : move.norm()));
+    turned += std::abs(along) < (1 - 1e-6) * move.norm();
   }
+  CHECK(turned > cube.points.size() / 10);
+}
+
+TEST_CASE("robust denoise: after one pass displacement is t, along the normal", "[robust_denoise]") {
+  const auto cube = test::noisyCube(1000, 1, 0.01, 24);
+  const RobustDenoised result =
+      robustDenoise(cube.points, grownAll(cube.points, {.radius = 0.15}), {.sigmaG = 0.05, .sigmaW = 0.15, .tolerance = 1e-6});
+  for (std::size_t i = 0; i < cube.points.size(); ++i)
+    REQUIRE((result.position[i] - cube.points[i] - result.displacement[i] * result.normal[i]).norm() < 1e-15);
+}
+
+TEST_CASE("robust denoise: on a cloud of at most k_seed points later passes grow over all the others",
+          "[robust_denoise]") {
+  // k_seed nearest neighbors of a cloud of n <= k_seed points are its n - 1
+  // others: k_seed is clamped to n - 1, which gives what any larger k_seed
+  // would, instead of an error.
+  const auto plane = test::noisyPlane(7, 1, 0.05, Eigen::Matrix3d::Identity(), Vec3::Zero(), 25);
+  const NeighborLists lists = grownAll(plane.points, {.radius = 3, .kSeed = 6});
+  RobustDenoiseOptions options{.sigmaG = 0.5, .sigmaW = 3, .tolerance = 1e-8, .passes = 3, .kSeed = 8};
+  const RobustDenoised clamped = robustDenoise(plane.points, lists, options);
+  options.kSeed = 6;
+  const RobustDenoised all = robustDenoise(plane.points, lists, options);
+  CHECK(clamped.position == all.position);
+  CHECK(clamped.unmoved == std::vector<std::size_t>{0, 0, 0});
+  CHECK(clamped.position != std::vector<Vec3>(plane.points.begin(), plane.points.end()));
+}
+
+TEST_CASE("robust denoise: near a cube's edges the split starts keep the faces' normals and positions",
+          "[robust_denoise]") {
+  // 6 x 10000 points on [-1, 1]^3, spacing h = 0.02, noise 0.05 h along the
+  // normals, sigma_g = h / 4, sigma_w = 4 h (CAD settings: a small sigma_g,
+  // a wide neighborhood, so that the other face is an outlier). Measured
+  // within 2 h of an edge: RMS normal error 25.9 degrees (n_0 = 0 only
+  // 39.5), from 1 h to 2 h 4.9 (15.4); RMS distance 0.053 h (n_0 = 0 only
+  // 0.063 h; noisy 0.050 h: a point within 1 h that picks the other face
+  // moves onto it, so at this little noise the edge band gains nothing).
+  // Bounds: 29 and 6 degrees, 0.058 h.
+  const double spacing = 0.02;
+  const auto cube = test::noisyCube(10000, 1, 0.05 * spacing, 26);
+  const NeighborLists lists = grownAll(cube.points, {.radius = 4 * spacing});
+  const RobustDenoised result =
+      robustDenoise(cube.points, lists, {.sigmaG = spacing / 4, .sigmaW = 4 * spacing, .tolerance = 1e-4 * spacing});
+  std::vector<double> normalError, bandError, distance;
+  for (std::size_t i = 0; i < cube.points.size(); ++i) {
+    if (cube.edgeDistance[i] >= 2 * spacing) continue;
+    normalError.push_back(angleDegrees(result.normal[i], cube.normal[i]));
+    if (cube.edgeDistance[i] >= spacing) bandError.push_back(normalError.back());
+    distance.push_back(test::cubeDistance(result.position[i], 1));
+  }
+  INFO("within 2 h: RMS normal error " << rms(normalError) << " degrees, RMS distance " << rms(distance) / spacing
+                                       << " h; 1 h to 2 h: " << rms(bandError) << " degrees");
+  CHECK(rms(normalError) < 29);
+  CHECK(rms(bandError) < 6);
+  CHECK(rms(distance) < 0.058 * spacing);
 }
 
 TEST_CASE("robust denoise: identical bytes at 1 and 2 threads", "[robust_denoise]") {
@@ -337,9 +399,9 @@ TEST_CASE("robust denoise: bad input gets a clear error", "[robust_denoise]") {
                     Catch::Contains("passes must be 1 or more"));
   CHECK_THROWS_WITH(robustDenoise(plane.points, lists, with([](auto& o) {
                       o.passes = 2;
-                      o.kSeed = 50;
+                      o.kSeed = 0;
                     })),
-                    Catch::Contains("k_seed"));
+                    Catch::Contains("k_seed nearest neighbors, which must be 1 or more"));
   const std::vector<Vec3> two{{0, 0, 0}, {1, 0, 0}};
   CHECK_THROWS_WITH(robustDenoise(two, NeighborLists{{0, 2, 4}, {0, 1, 1, 0}}, good),
                     Catch::Contains("at least 3 are needed"));
