@@ -20,7 +20,7 @@ static NodeSpec robustDenoiseSpec() {
   return NodeSpec("RobustDenoise", "Feature-preserving denoising: each point moves along a robust normal to the "
                                    "plane most of its neighbors fit (Mederos et al. 2003, Algorithm 3.1)")
       .category("smoothing")
-      .version(2)
+      .version(3)
       .input("points", typeOf<PointCloud>())
       .input("neighbors", typeOf<Neighbors>(),
              {.doc = "built on `points`; the paper's: RadiusGraph with `mode: grown`, `k_seed: 8`, radius sigma_w"})
@@ -28,7 +28,8 @@ static NodeSpec robustDenoiseSpec() {
               {.adds = {"origin", "displacement", "normal", "normal_status"},
                .status = {{.column = "normal_status", .of = {"normal"}}},
                .doc = "the moved points; `origin`: the input's `origin` if it has one, else each point's index; "
-                      "`displacement`: the signed move along `normal` (unoriented, zero where undefined); status "
+                      "`displacement`: the total move's length, signed by `normal` (t after one pass); `normal`: "
+                      "unoriented, zero where undefined; status "
                       "0 stable / 1 unstable / 2 undefined (left where it was)"})
       .param(Param::choice("method", {"mederos", "fleishman", "mls"}).def("mederos").doc(
           "mederos: alternate the normal (Newton on the sphere) and the offset t (the fixed point of eq. 7) until "
@@ -46,11 +47,16 @@ static NodeSpec robustDenoiseSpec() {
           "mederos: stop once t moves by less than this, in Algorithm 3.1 and in each eq. 7 iteration"))
       .param(Param::integer("max_iterations").def(20).min(1).max(1000).doc(
           "mederos: alternations at most, and eq. 7 steps at most within each"))
+      .param(Param::boolean("split_starts").def(false).doc(
+          "also start the first normal from the two half-neighborhoods' normals and keep the lowest F: keeps "
+          "sharp edges with a small sigma_g (about 0.25 spacing, sigma_w 4 spacing; RobustNormal's split_starts), "
+          "changes nothing with the default sigma_g and costs 30-70% more time; false: the paper's n_0 = 0 only"))
       .param(Param::integer("passes").def(1).min(1).max(100).doc(
           "run the whole filter this many times; passes after the first grow fresh neighborhoods on the moved "
           "points (radius sigma_w, steps to `k_seed` nearest neighbors)"))
       .param(Param::integer("k_seed").def(8).min(1).max(1000).doc(
-          "passes after the first: the nearest neighbors each growing step may go to (the paper: 8)"))
+          "passes after the first: the nearest neighbors each growing step may go to (the paper: 8); on a cloud of "
+          "at most k_seed points, all the others"))
       .doc("(n, t) minimises Σ g(n·(q − r) − t) w(|q − r|) over the neighbors q of each point r, with "
            "g(x) = σ_g² (1 − exp(−x² / (2 σ_g²))) and w(d) = exp(−d² / (2 σ_w²)), and r moves to r + t n. Every "
            "point is computed from the positions its pass started with, so the result does not depend on the "
@@ -101,6 +107,7 @@ static void runRobustDenoise(NodeContext& context) {
                                      .sigmaW = resolveLength(context, "sigma_w", cloud),
                                      .tolerance = resolveLength(context, "tolerance", cloud),
                                      .maxIterations = static_cast<int>(context.integer("max_iterations")),
+                                     .splitStarts = context.boolean("split_starts"),
                                      .passes = static_cast<int>(context.integer("passes")),
                                      .kSeed = context.count("k_seed")};
   // every pass counts its points, and each rebuild of the neighborhoods too
