@@ -57,6 +57,9 @@ static NodeSpec robustDenoiseSpec() {
       .param(Param::integer("k_seed").def(8).min(1).max(1000).doc(
           "passes after the first: the nearest neighbors each growing step may go to (the paper: 8); on a cloud of "
           "at most k_seed points, all the others"))
+      .param(Param::integer("max_neighbors").def(0).min(0).max(100000).doc(
+          "passes after the first: keep at most this many of each grown neighborhood, the nearest (as RadiusGraph's "
+          "max_neighbors, which the first pass's neighbors come from); 0: all"))
       .doc("(n, t) minimises Σ g(n·(q − r) − t) w(|q − r|) over the neighbors q of each point r, with "
            "g(x) = σ_g² (1 − exp(−x² / (2 σ_g²))) and w(d) = exp(−d² / (2 σ_w²)), and r moves to r + t n. Every "
            "point is computed from the positions its pass started with, so the result does not depend on the "
@@ -109,7 +112,8 @@ static void runRobustDenoise(NodeContext& context) {
                                      .maxIterations = static_cast<int>(context.integer("max_iterations")),
                                      .splitStarts = context.boolean("split_starts"),
                                      .passes = static_cast<int>(context.integer("passes")),
-                                     .kSeed = context.count("k_seed")};
+                                     .kSeed = context.count("k_seed"),
+                                     .maxNeighbors = context.count("max_neighbors")};
   // every pass counts its points, and each rebuild of the neighborhoods too
   const std::size_t work = cloud.size() * static_cast<std::size_t>(2 * options.passes - 1);
   RobustDenoised result = robustDenoise(cloud.positions(), neighbors, options, context.progress(work));

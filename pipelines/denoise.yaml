@@ -25,7 +25,7 @@ nodes:
   denoised:
     type: RobustDenoise
     in: { points: read, neighbors: grown }
-    params: { method: "${method}", sigma_g: "${sigma_g}", sigma_w: "${sigma_w}" }
+    params: { method: "${method}", sigma_g: "${sigma_g}", sigma_w: "${sigma_w}", max_neighbors: 64 }
   write:
     type: WritePoints
     in: { points: denoised }

@@ -84,7 +84,10 @@ RobustDenoised robustDenoise(Positions points, const NeighborLists& neighbors, c
   NeighborLists grown;
   for (int pass = 0; pass < options.passes; ++pass) {
     if (pass > 0)
-      grown = grownAll(current, {.radius = options.sigmaW, .kSeed = kSeed, .includeSelf = true}, progress);
+      grown = grownAll(current,
+                       {.radius = options.sigmaW, .kSeed = kSeed, .maxNeighbors = options.maxNeighbors,
+                        .includeSelf = true},
+                       progress);
     const NeighborLists& lists = pass == 0 ? neighbors : grown;
     // reads `current` only, writes `next`: no point sees another's move
     parallelFor(

@@ -56,6 +56,9 @@ struct RobustDenoiseOptions {
   // At least 1. On a cloud of n <= kSeed points the steps go to all n - 1
   // others, which is what a larger kSeed would give there.
   std::size_t kSeed = 8;
+  // Later passes: > 0 keeps that many of each grown neighborhood, the
+  // nearest (GrownOptions::maxNeighbors); 0 keeps them all.
+  std::size_t maxNeighbors = 0;
 };
 
 // One entry per point.

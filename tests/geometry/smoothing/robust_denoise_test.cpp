@@ -269,6 +269,24 @@ TEST_CASE("robust denoise: passes rerun the filter on neighborhoods grown on the
   CHECK(turned > cube.points.size() / 10);
 }
 
+TEST_CASE("robust denoise: later passes keep maxNeighbors of each grown neighborhood, the nearest", "[robust_denoise]") {
+  const auto cube = test::noisyCube(1500, 1, 0.01, 18);
+  const RobustDenoiseOptions one{.sigmaG = 0.05, .sigmaW = 0.15, .tolerance = 1e-5};
+  RobustDenoiseOptions capped = one;
+  capped.passes = 2;
+  capped.maxNeighbors = 10;
+  const NeighborLists lists = grownAll(cube.points, {.radius = 0.15});
+  const RobustDenoised first = robustDenoise(cube.points, lists, one);
+  const NeighborLists cappedLists = grownAll(first.position, {.radius = 0.15, .kSeed = 8, .maxNeighbors = 10});
+  const RobustDenoised second = robustDenoise(first.position, cappedLists, one);
+  const RobustDenoised both = robustDenoise(cube.points, lists, capped);
+  CHECK(both.position == second.position);
+  // the cap bites: uncapped lists average more than 10 points here
+  const NeighborLists uncapped = grownAll(first.position, {.radius = 0.15, .kSeed = 8});
+  CHECK(uncapped.indices.size() > 12 * cube.points.size());
+  CHECK(cappedLists.indices.size() <= 10 * cube.points.size());
+}
+
 TEST_CASE("robust denoise: after one pass displacement is t, along the normal", "[robust_denoise]") {
   const auto cube = test::noisyCube(1000, 1, 0.01, 24);
   const RobustDenoised result =
