@@ -1,6 +1,6 @@
 # The pictures of docs/denoising.md for the fandisk CAD part (Hoppe): 100k
-# points sampled on its triangles with noise of 0.5% of the diagonal, the
-# same after RobustDenoise (defaults), both shaded by PCA normals over 16
+# points sampled on its triangles with noise of 0.25% of the diagonal, the
+# same after RobustDenoise (defaults, 3 passes), both shaded by PCA normals over 16
 # neighbors (so the shading shows what the positions did), and the denoised
 # points coloured by their displacement.
 #   pcflow run docs/pictures/denoising-fandisk.yaml
@@ -10,7 +10,8 @@ description: a noisy fandisk before and after RobustDenoise
 params:
   data: { default: ../shared/data, doc: folder holding fandisk.off }
   out: { default: docs/images, doc: folder for the pictures }
-  noise: { default: 0.005 diagonal, doc: the noise's sigma }
+  noise: { default: 0.0025 diagonal, doc: the noise's sigma }
+  passes: { default: 3, doc: RobustDenoise's passes }
   view: { default: [35, 25], doc: "azimuth and elevation, degrees" }
 nodes:
   mesh:
@@ -38,6 +39,7 @@ nodes:
   denoised:
     type: RobustDenoise
     in: { points: noisy, neighbors: grown }
+    params: { passes: "${passes}", max_neighbors: 64 }
   knn_after:
     type: KNN
     in: { points: denoised }
@@ -48,11 +50,11 @@ nodes:
   before:
     type: Render
     in: { points: pca.points }
-    params: { path: "${out}/denoise-fandisk-before.png", view: "${view}", size: [640, 560], title: "fandisk, noise 0.5% of the diagonal (PCA normals)" }
+    params: { path: "${out}/denoise-fandisk-before.png", view: "${view}", size: [640, 560], title: "fandisk, noise 0.25% of the diagonal (PCA normals)" }
   after:
     type: Render
     in: { points: pca_after.points }
-    params: { path: "${out}/denoise-fandisk-after.png", view: "${view}", size: [640, 560], title: "after RobustDenoise, defaults (PCA normals)" }
+    params: { path: "${out}/denoise-fandisk-after.png", view: "${view}", size: [640, 560], title: "after RobustDenoise, 3 passes (PCA normals)" }
   moved:
     type: Render
     in: { points: denoised }
