@@ -1,2 +1,3 @@
 add_subdirectory(neighborhoods)
 add_subdirectory(render)
+add_subdirectory(denoise)

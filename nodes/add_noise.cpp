@@ -18,6 +18,9 @@ static NodeSpec addNoiseSpec() {
       .param(Param::length("position_sigma", LengthUnit::diagonal).def("0").min(0).doc(
           "standard deviation of the Gaussian added to each coordinate; a bare number is a fraction of the "
           "bounding-box diagonal"))
+      .param(Param::choice("direction", {"isotropic", "normal"}).def("isotropic").doc(
+          "isotropic: the Gaussian is added to each coordinate; normal: one Gaussian times the point's unit "
+          "normal (`normal`, or `truth.normal` when the cloud has no `normal`), the noise of a depth sensor"))
       .param(Param::real("normal_sigma").def(0.0).min(0).doc(
           "standard deviation of the Gaussian added to each coordinate of the unit normal, then renormalised"))
       .param(Param::real("flip_probability").def(0.0).min(0).max(1).doc("probability that a normal is negated"))
@@ -35,6 +38,7 @@ static void runAddNoise(NodeContext& context) {
   if (cloud.empty()) throw std::runtime_error("the input cloud is empty");
   NoiseOptions options;
   options.positionSigma = resolveLength(context, "position_sigma", cloud);
+  options.positionDirection = parseNoiseDirection(context.text("direction"));
   options.normalSigma = context.real("normal_sigma");
   options.flipProbability = context.real("flip_probability");
   options.outlierProbability = context.real("outlier_probability");
@@ -43,7 +47,13 @@ static void runAddNoise(NodeContext& context) {
   const bool perturbsNormals = options.normalSigma > 0 || options.flipProbability > 0;
   if (perturbsNormals && !cloud.has("normal"))
     throw std::runtime_error("normal_sigma and flip_probability need a `normal` column; the cloud has none");
-  const std::span<const Vec3> normals = perturbsNormals ? cloud.vectors("normal") : std::span<const Vec3>();
+  const bool alongNormal = options.positionDirection == NoiseDirection::normal && options.positionSigma > 0;
+  const char* normalColumn = cloud.has("normal") ? "normal" : "truth.normal";
+  if (alongNormal && !cloud.has(normalColumn))
+    throw std::runtime_error("direction: normal needs a `normal` or `truth.normal` column; the cloud has neither");
+  // the normals perturbed (perturbsNormals: always `normal`) are those the noise moves along
+  const std::span<const Vec3> normals =
+      perturbsNormals || alongNormal ? cloud.vectors(normalColumn) : std::span<const Vec3>();
   NoiseResult noisy = addNoise(cloud.positions(), normals, options, context.progress(cloud.size()));
 
   std::vector<std::uint8_t> outlier(noisy.isOutlier.begin(), noisy.isOutlier.end());

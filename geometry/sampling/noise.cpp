@@ -26,6 +26,22 @@ void requireProbability(double value, const char* name) {
                                 std::to_string(value));
 }
 
+// With direction normal, each point's unit normal; std::invalid_argument
+// where there is none.
+std::vector<Vec3> unitDirections(Positions positions, std::span<const Vec3> normals) {
+  if (normals.empty())
+    throw std::invalid_argument("addNoise: position noise along the normal needs one normal per point, got none");
+  std::vector<Vec3> directions(positions.size());
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    const double length = normals[i].norm();
+    if (!(length > 0) || !std::isfinite(length))
+      throw std::invalid_argument("addNoise: position noise along the normal needs a nonzero finite normal; point " +
+                                  std::to_string(i) + " has none");
+    directions[i] = normals[i] / length;
+  }
+  return directions;
+}
+
 Vec3 gaussianVector(Random& rng) {
   const double x = rng.normal();
   const double y = rng.normal();
@@ -34,6 +50,12 @@ Vec3 gaussianVector(Random& rng) {
 }
 
 }  // namespace
+
+NoiseDirection parseNoiseDirection(std::string_view name) {
+  if (name == "isotropic") return NoiseDirection::isotropic;
+  if (name == "normal") return NoiseDirection::normal;
+  throw std::invalid_argument("unknown noise direction '" + std::string(name) + "' (expected isotropic or normal)");
+}
 
 NoiseResult addNoise(Positions positions, std::span<const Vec3> normals,
                      const NoiseOptions& options, const ProgressFn& progress) {
@@ -48,6 +70,9 @@ NoiseResult addNoise(Positions positions, std::span<const Vec3> normals,
     throw std::invalid_argument("addNoise: got " + std::to_string(normals.size()) +
                                 " normals for " + std::to_string(count) +
                                 " points (give one per point, or none)");
+
+  const bool alongNormal = options.positionDirection == NoiseDirection::normal && options.positionSigma > 0;
+  const std::vector<Vec3> directions = alongNormal ? unitDirections(positions, normals) : std::vector<Vec3>();
 
   NoiseResult result;
   result.positions.resize(count);
@@ -70,7 +95,10 @@ NoiseResult addNoise(Positions positions, std::span<const Vec3> normals,
         // Zero sigmas add nothing at all (not 0 · z, which would turn -0.0
         // into +0.0), so zero options are the identity bit for bit.
         Vec3 position = positions[i];
-        if (options.positionSigma > 0) position += options.positionSigma * positionDeviate;
+        if (alongNormal)
+          position += (options.positionSigma * positionDeviate.x()) * directions[i];
+        else if (options.positionSigma > 0)
+          position += options.positionSigma * positionDeviate;
         if (outlier && options.outlierSigma > 0) position += options.outlierSigma * outlierDeviate;
         result.positions[i] = position;
         result.isOutlier[i] = outlier ? 1 : 0;

@@ -62,3 +62,32 @@ nodes:
 )");
   CHECK_THAT(error, Catch::Contains("need a `normal` column"));
 }
+
+TEST_CASE("AddNoise with direction normal moves each point along its normal only", "[nodes]") {
+  const auto result = test::runPipeline(kNoisy + R"(  along: { type: AddNoise, in: { points: s }, params: { position_sigma: 0.01, direction: normal, seed: 3 } }
+)");
+  const auto& truth = result.output("s").as<PointCloud>();
+  const auto& along = result.output("along").as<PointCloud>();
+  const auto& isotropic = result.output("noisy").as<PointCloud>();
+  const double sigma = 0.01 * boundingBoxDiagonal(truth.positions());
+  double sum = 0, largestTangential = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const Vec3 d = along.positions()[i] - truth.positions()[i];
+    const Vec3 normal = truth.vectors("normal")[i];
+    sum += d.dot(normal) * d.dot(normal);
+    largestTangential = std::max(largestTangential, (d - d.dot(normal) * normal).norm());
+    // the same deviate as the isotropic noise's x (same seed)
+    CHECK(d.dot(normal) == Approx(isotropic.positions()[i].x() - truth.positions()[i].x()).margin(1e-15));
+  }
+  CHECK(largestTangential < 1e-15);
+  CHECK(std::sqrt(sum / static_cast<double>(truth.size())) == Approx(sigma).epsilon(5 * 0.005));
+  // normals untouched
+  CHECK(along.vectors("normal").data() == truth.vectors("normal").data());
+
+  const std::string error = test::runError(R"(pcflow: 1
+nodes:
+  line: { type: Line, params: { n: 20 } }
+  noisy: { type: AddNoise, in: { points: line }, params: { position_sigma: 0.1, direction: normal } }
+)");
+  CHECK_THAT(error, Catch::Contains("direction: normal needs a `normal` or `truth.normal` column"));
+}

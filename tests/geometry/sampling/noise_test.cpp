@@ -274,3 +274,53 @@ TEST_CASE("invalid noise options are rejected with a clear message", "[noise]") 
   const NoiseResult allFlipped = pcflow::addNoise(positions, normals, {.flipProbability = 1});
   CHECK(allFlipped.normals == std::vector<Vec3>(4, -Vec3::UnitZ()));
 }
+
+TEST_CASE("position noise along the normal moves each point by N(0, σ^2) along its unit normal", "[noise]") {
+  // d = p' - p = σ z n with z ~ N(0, 1): no tangential part, d.n has SD σ.
+  // It draws the deviates isotropic noise draws: z is the x deviate there.
+  const double sigma = 0.01, n = static_cast<double>(kCount);
+  const NoiseResult along =
+      noisy({.positionSigma = sigma, .positionDirection = pcflow::NoiseDirection::normal, .seed = 1});
+  const NoiseResult isotropic = noisy({.positionSigma = sigma, .seed = 1});
+  double sumSquares = 0, largestTangential = 0, largestDeviateGap = 0;
+  for (std::size_t i = 0; i < kCount; ++i) {
+    const Vec3& normal = cleanSphere().normal[i];
+    const Vec3 d = along.positions[i] - cleanSphere().positions[i];
+    const double normalPart = d.dot(normal);
+    sumSquares += normalPart * normalPart;
+    largestTangential = std::max(largestTangential, (d - normalPart * normal).norm());
+    const double isotropicX = isotropic.positions[i].x() - cleanSphere().positions[i].x();
+    largestDeviateGap = std::max(largestDeviateGap, std::abs(normalPart - isotropicX));
+  }
+  CHECK(largestTangential < 1e-15);
+  CHECK(largestDeviateGap < 1e-15);
+  checkWithinFiveStandardErrors(sumSquares / n, sigma * sigma, sigma * sigma * std::sqrt(2 / n));
+  CHECK(sameBits(along.normals, cleanSphere().normal));
+
+  // Non-unit normals give the same direction.
+  std::vector<Vec3> scaled = cleanSphere().normal;
+  for (Vec3& normal : scaled) normal *= 3;
+  const NoiseResult fromScaled = pcflow::addNoise(
+      cleanSphere().positions, scaled,
+      {.positionSigma = sigma, .positionDirection = pcflow::NoiseDirection::normal, .seed = 1});
+  for (std::size_t i = 0; i < kCount; i += 997)
+    CHECK((fromScaled.positions[i] - along.positions[i]).norm() < 1e-15);
+}
+
+TEST_CASE("position noise along the normal needs a nonzero finite normal at every point", "[noise]") {
+  const std::vector<Vec3> positions(4, Vec3::Zero());
+  std::vector<Vec3> normals(4, Vec3::UnitZ());
+  const NoiseOptions options{.positionSigma = 0.1, .positionDirection = pcflow::NoiseDirection::normal};
+  CHECK_THROWS_WITH(pcflow::addNoise(positions, {}, options),
+                    "addNoise: position noise along the normal needs one normal per point, got none");
+  normals[2] = Vec3::Zero();
+  CHECK_THROWS_WITH(pcflow::addNoise(positions, normals, options),
+                    "addNoise: position noise along the normal needs a nonzero finite normal; point 2 has none");
+  normals[2] = Vec3(std::nan(""), 0, 1);
+  CHECK_THROWS_AS(pcflow::addNoise(positions, normals, options), std::invalid_argument);
+  // Without position noise there is nothing to direct: no normals needed.
+  CHECK(pcflow::addNoise(positions, {}, {.positionDirection = pcflow::NoiseDirection::normal}).positions == positions);
+  CHECK(pcflow::parseNoiseDirection("normal") == pcflow::NoiseDirection::normal);
+  CHECK_THROWS_WITH(pcflow::parseNoiseDirection("radial"),
+                    "unknown noise direction 'radial' (expected isotropic or normal)");
+}
