@@ -10,10 +10,11 @@
 # Env: THREADS (default 2; pinned to cores 0..THREADS-1 with taskset), K
 # (default 16, every tool), BUILD (pcflow's build folder, default
 # build-bench, configured with PCFLOW_BUILD_BENCH=ON), SIZES (default
-# "100000 1000000"). Installs the peers from Debian when missing (libcgal-dev,
+# "100000 1000000"), LARGE_CASES (e.g. "sphere:isotropic:0.005
+# cube:isotropic:0.005": only these at 1M points). Installs the peers from Debian when missing (libcgal-dev,
 # libpcl-dev: the core build never needs them), builds what is missing,
 # writes the data through bench/denoise/noisy.yaml (Sample -> AddNoise ->
-# WritePoints), runs every tool on every input, scores each output, and
+# WritePoints; fandisk: noisy_mesh.yaml, once Sample takes a `mesh`), runs every tool on every input, scores each output, and
 # prints the tables and the targets check that bench/RESULTS.md records.
 # Raw results: $BUILD/denoise/results.jsonl (one JSON line per tool and input).
 set -euo pipefail
@@ -65,7 +66,10 @@ cases=()
 if [[ "$quick" == 1 ]]; then
   cases=("sphere 100000 isotropic 0.005" "cube 100000 isotropic 0.005")
 else
+  # LARGE_CASES="SHAPE:DIRECTION:NOISE ...": these 1M cases instead of the list below, run first
+  for c in ${LARGE_CASES:-}; do cases+=("$(cut -d: -f1 <<<"$c") 1000000 $(cut -d: -f2 <<<"$c") $(cut -d: -f3 <<<"$c")"); done
   for n in ${SIZES:-100000 1000000}; do
+    [[ "$n" != 100000 && -n "${LARGE_CASES:-}" ]] && continue
     for shape in "${shapes[@]}"; do
       for direction in isotropic normal; do
         for noise in 0.0025 0.005 0.01; do
@@ -82,10 +86,10 @@ fi
 make_input() {
   local shape="$1" n="$2" direction="$3" noise="$4" set="$1-$2-$3-$4"
   [[ -f "$data/$set.bin" && -f "$data/$shape-$n.truth.ply" ]] && return
-  local mesh_args=()
-  [[ "$shape" == fandisk ]] && mesh_args=(--input "mesh=$fandisk")
-  "$pcflow_cli" run bench/denoise/noisy.yaml --no-cache -q "${mesh_args[@]}" --set "shape=$shape" "n=$n" \
-    "direction=$direction" "noise=$noise" "truth=$data/$shape-$n.truth.ply" "noisy=$work/$set.ply" >&2
+  local pipeline=(bench/denoise/noisy.yaml --set "shape=$shape")
+  [[ "$shape" == fandisk ]] && pipeline=(bench/denoise/noisy_mesh.yaml --set "mesh=$fandisk")
+  "$pcflow_cli" run "${pipeline[@]}" "n=$n" "direction=$direction" "noise=$noise" \
+    "truth=$data/$shape-$n.truth.ply" "noisy=$work/$set.ply" --no-cache -q >&2
   "$score" to-bin "$work/$set.ply" "$data/$set.bin"
   rm -f "$work/$set.ply"
 }
