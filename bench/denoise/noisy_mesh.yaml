@@ -19,7 +19,7 @@ nodes:
   sample:
     type: Sample
     in: { mesh: surface }
-    params: { n: "${n}", seed: 1 }
+    params: { shape: mesh, n: "${n}", seed: 1 }
   noisy:
     type: AddNoise
     in: { points: sample }

@@ -11,7 +11,9 @@
 # (default 16, every tool), BUILD (pcflow's build folder, default
 # build-bench, configured with PCFLOW_BUILD_BENCH=ON), SIZES (default
 # "100000 1000000"), LARGE_CASES (e.g. "sphere:isotropic:0.005
-# cube:isotropic:0.005": only these at 1M points). Installs the peers from Debian when missing (libcgal-dev,
+# cube:isotropic:0.005": only these at 1M points, run first), SHAPES (the
+# shapes, default all), APPEND=1 (add to results.jsonl). Installs the
+# peers from Debian when missing (libcgal-dev,
 # libpcl-dev: the core build never needs them), builds what is missing,
 # writes the data through bench/denoise/noisy.yaml (Sample -> AddNoise ->
 # WritePoints; fandisk: noisy_mesh.yaml, once Sample takes a `mesh`), runs every tool on every input, scores each output, and
@@ -62,6 +64,7 @@ if [[ -f "$fandisk" ]] && "$pcflow_cli" describe Sample 2>/dev/null | grep -q '\
 else
   say "no fandisk: needs $fandisk and Sample on a mesh input"
 fi
+[[ -n "${SHAPES:-}" ]] && read -r -a shapes <<<"$SHAPES"
 cases=()
 if [[ "$quick" == 1 ]]; then
   cases=("sphere 100000 isotropic 0.005" "cube 100000 isotropic 0.005")
@@ -96,7 +99,7 @@ make_input() {
 
 # ---- runs ----------------------------------------------------------------
 mkdir -p "$data" "$work"
-: >"$results"
+[[ "${APPEND:-0}" == 1 ]] || : >"$results"
 uptime_now() { uptime | sed 's/.*load average: //; s/,//g'; }
 # tool CMD...: the harness's JSON line, pinned
 pinned() { OMP_NUM_THREADS="$t" taskset -c "0-$((t - 1))" "$@"; }
