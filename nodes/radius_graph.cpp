@@ -16,7 +16,7 @@ namespace pcflow::nodes {
 static NodeSpec radiusGraphSpec() {
   return NodeSpec("RadiusGraph", "Every point's neighbors within a radius: a ball, or grown along the surface")
       .category("neighborhoods")
-      .version(2)
+      .version(3)
       .input("points", typeOf<PointCloud>())
       .output("neighbors", typeOf<Neighbors>(),
               {.doc = "each point's neighbors, nearest first (ties by index), tied to these points"})
@@ -25,7 +25,9 @@ static NodeSpec radiusGraphSpec() {
                  .def("auto")
                  .doc("the ball's radius: absolute, N spacing, N diagonal or auto"))
       .param(Param::integer("target_neighbors").def(30).min(1).max(100000).doc("what `radius: auto` aims at, on average"))
-      .param(Param::integer("max_neighbors").def(0).min(0).max(100000).doc("keep at most this many, the nearest; 0: all"))
+      .param(Param::integer("max_neighbors").def(0).min(0).max(100000).doc(
+          "keep at most this many, the nearest; 0: all. grown: the growth goes nearest-first and stops there, so a "
+          "capped neighborhood costs the cap, not the ball"))
       .param(Param::choice("mode", {"ball", "grown"}).def("ball").doc(
           "ball: every point within the radius; grown: those reached by steps to k_seed nearest neighbors, "
           "which stops at thin sheets and gaps"))

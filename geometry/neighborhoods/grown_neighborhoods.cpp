@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -32,34 +33,62 @@ NeighborLists grownAll(const KdTree& tree, const GrownOptions& options, const Pr
 
   std::vector<std::vector<std::pair<double, Index>>> lists(n);
   parallelFor(n, [&](std::size_t q) {
-    // `seen` marks the points taken in for this query; a thread's marks are
+    // `seen` marks the points met for this query; a thread's marks are
     // cleared after each query, so the vector is reused without refilling.
     thread_local std::vector<char> seen;
-    thread_local std::vector<Index> taken;
+    thread_local std::vector<Index> met;
+    thread_local std::vector<std::pair<double, Index>> taken;
     if (seen.size() != n) seen.assign(n, 0);
+    met.clear();
     taken.clear();
     const Vec3& centre = points[q];
-    auto take = [&](Index p) {
-      if (seen[p]) return;
-      seen[p] = 1;
-      if ((points[p] - centre).squaredNorm() <= sqRadius) taken.push_back(p);
-    };
+    auto squaredDistance = [&](Index p) { return (points[p] - centre).squaredNorm(); };
     seen[q] = 1;  // never grown into; added below when includeSelf
-    for (Index p : steps.of(q)) take(p);
-    for (std::size_t next = 0; next < taken.size(); ++next)
-      for (Index p : steps.of(taken[next])) take(p);
-    // a point outside the ball is marked too, so it is tested once; clear all
-    for (std::size_t next = 0; next < taken.size(); ++next)
-      for (Index p : steps.of(taken[next])) seen[p] = 0;
-    for (Index p : steps.of(q)) seen[p] = 0;
-    seen[q] = 0;
+    met.push_back(static_cast<Index>(q));
+    const std::size_t others = options.maxNeighbors == 0 ? n : options.maxNeighbors - (options.includeSelf ? 1 : 0);
+    if (options.maxNeighbors == 0) {
+      // breadth-first: every point of the ball reachable by steps
+      auto take = [&](Index p) {
+        if (seen[p]) return;
+        seen[p] = 1;
+        met.push_back(p);
+        if (const double d = squaredDistance(p); d <= sqRadius) taken.emplace_back(d, p);
+      };
+      for (Index p : steps.of(q)) take(p);
+      for (std::size_t next = 0; next < taken.size(); ++next)
+        for (Index p : steps.of(taken[next].second)) take(p);
+    } else {
+      // best-first: the reachable point nearest q next, until the cap; a
+      // near point is reached through nearer ones, so this is the cap's
+      // nearest of the breadth-first set whenever they are (always when
+      // the cap is at most kSeed + 1: q's steps are its nearest points)
+      thread_local std::vector<std::pair<double, Index>> frontier;  // a min-heap
+      frontier.clear();
+      auto meet = [&](Index p) {
+        if (seen[p]) return;
+        seen[p] = 1;
+        met.push_back(p);
+        if (const double d = squaredDistance(p); d <= sqRadius) {
+          frontier.emplace_back(d, p);
+          std::push_heap(frontier.begin(), frontier.end(), std::greater<>());
+        }
+      };
+      for (Index p : steps.of(q)) meet(p);
+      while (!frontier.empty() && taken.size() < others) {
+        std::pop_heap(frontier.begin(), frontier.end(), std::greater<>());
+        taken.push_back(frontier.back());
+        frontier.pop_back();
+        for (Index p : steps.of(taken.back().second)) meet(p);
+      }
+    }
+    for (Index p : met) seen[p] = 0;
 
+    std::sort(taken.begin(), taken.end());
+    if (taken.size() > others) taken.resize(others);
     auto& list = lists[q];
     list.reserve(taken.size() + 1);
     if (options.includeSelf) list.emplace_back(0.0, static_cast<Index>(q));
-    for (Index p : taken) list.emplace_back((points[p] - centre).squaredNorm(), p);
-    std::sort(list.begin(), list.end());
-    if (options.maxNeighbors > 0 && list.size() > options.maxNeighbors) list.resize(options.maxNeighbors);
+    list.insert(list.end(), taken.begin(), taken.end());
   }, progress, 256);
 
   NeighborLists result;

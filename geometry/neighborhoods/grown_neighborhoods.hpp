@@ -21,7 +21,12 @@ namespace pcflow {
 struct GrownOptions {
   double radius = 0;             // r: the ball the neighborhood grows in
   std::size_t kSeed = 8;         // steps: each point's kSeed nearest neighbors
-  std::size_t maxNeighbors = 0;  // > 0: keep that many, the nearest to q
+  // > 0: grow best-first (the reachable point nearest q next) and stop at
+  // that many, q included when includeSelf: the same lists as keeping the
+  // nearest of the whole grown set whenever each of those is reached
+  // through nearer ones (always for maxNeighbors <= kSeed + 1), at the cost
+  // of the cap instead of the ball
+  std::size_t maxNeighbors = 0;
   bool includeSelf = true;       // q first in its own list, at distance 0
 };
 
