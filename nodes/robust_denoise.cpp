@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "pcflow/geometry/normals/orientation.hpp"
 #include "pcflow/geometry/smoothing/mls_projection.hpp"
 #include "pcflow/geometry/smoothing/robust_denoise.hpp"
 #include "pcflow/graph/neighbors.hpp"
@@ -29,14 +30,15 @@ static NodeSpec robustDenoiseSpec() {
                .status = {{.column = "normal_status", .of = {"normal"}}},
                .doc = "the moved points; `origin`: the input's `origin` if it has one, else each point's index; "
                       "`displacement`: the total move's length, signed by `normal` (t after one pass); `normal`: "
-                      "unoriented, zero where undefined; status "
+                      "with the signs of the input's `normal` when it has one (else unoriented), zero where "
+                      "undefined; status "
                       "0 stable / 1 unstable / 2 undefined (left where it was)"})
       .param(Param::choice("method", {"mederos", "fleishman", "mls"}).def("mederos").doc(
           "mederos: alternate the normal (Newton on the sphere) and the offset t (the fixed point of eq. 7) until "
           "t settles; fleishman: the robust normal, then one step of eq. 7 from t = 0, which is Fleishman et "
           "al.'s bilateral filter; mls: MLSProject's projection (degree 2) with the kernel h = √2 σ_w, whose "
-          "weight exp(−d²/h²) is the spatial weight w above (sigma_g, tolerance and max_iterations do not "
-          "apply; one pass)"))
+          "weight exp(−d²/h²) is the spatial weight w above (sigma_g, tolerance, max_iterations and split_starts "
+          "do not apply; one pass)"))
       .param(Param::length("sigma_g").def("1 spacing").above(0).doc(
           "σ_g of the Gaussian error norm: neighbors a few σ_g off the plane count as outliers, so smaller keeps "
           "finer features (the paper: h; 0.12 h for the sharp edges of CAD models)"))
@@ -114,9 +116,15 @@ static void runRobustDenoise(NodeContext& context) {
                                      .passes = static_cast<int>(context.integer("passes")),
                                      .kSeed = context.count("k_seed"),
                                      .maxNeighbors = context.count("max_neighbors")};
+  if (options.passes > 1 && options.maxNeighbors > 0 && options.maxNeighbors < 3)
+    throw std::invalid_argument("max_neighbors: " + std::to_string(options.maxNeighbors) +
+                                " leaves later passes fewer than the 3 neighbors a plane needs; use 0 (all) or at "
+                                "least 3");
   // every pass counts its points, and each rebuild of the neighborhoods too
   const std::size_t work = cloud.size() * static_cast<std::size_t>(2 * options.passes - 1);
   RobustDenoised result = robustDenoise(cloud.positions(), neighbors, options, context.progress(work));
+  // the input's own normals give the unoriented robust ones their signs
+  if (cloud.has("normal")) orientLike(result.normal, result.displacement, cloud.vectors("normal"));
   for (std::size_t pass = 0; pass + 1 < result.unmoved.size(); ++pass)
     if (result.unmoved[pass])
       context.warn(std::to_string(result.unmoved[pass]) + " of " + std::to_string(cloud.size()) +

@@ -60,7 +60,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 Denoised robust(Positions points, const RobustDenoiseOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const NeighborLists lists = grownAll(points, {.radius = options.sigmaW, .kSeed = options.kSeed});
+  const NeighborLists lists =
+      grownAll(points, {.radius = options.sigmaW, .kSeed = options.kSeed, .maxNeighbors = options.maxNeighbors});
   Denoised out;
   out.neighborSeconds = secondsSince(start);
   RobustDenoised result = robustDenoise(points, lists, options);
@@ -93,11 +94,15 @@ int main(int argc, char** argv) {
       {{"--passes", "P  mederos, fleishman: RobustDenoise's passes (default 1)"},
        {"--sigma-g", "G  mederos, fleishman: sigma_g in spacings (default 1, the node's)"},
        {"--sigma-w", "W  mederos, fleishman: sigma_w, the grown radius, in spacings (default sqrt(K/pi))"},
+       {"--max-neighbors", "M  mederos, fleishman: keep at most M of each grown neighborhood, grown nearest-first "
+                           "(RadiusGraph's and RobustDenoise's max_neighbors; default 0: all within sigma_w)"},
        {"--spacing", "S  the spacing (default: estimated, timed as spacing_seconds)"}}};
   const denoise::Options opt = denoise::parse_args(argc, argv, spec);
   const int passes = denoise::positive_integer(opt, "--passes", 1);
-  if (opt.method == "mls" && (opt.extra.count("--passes") || opt.extra.count("--sigma-g") || opt.extra.count("--sigma-w")))
-    harness::fail("--passes, --sigma-g and --sigma-w are for mederos and fleishman");
+  if (opt.method == "mls" && (opt.extra.count("--passes") || opt.extra.count("--sigma-g") || opt.extra.count("--sigma-w") ||
+                              opt.extra.count("--max-neighbors")))
+    harness::fail("--passes, --sigma-g, --sigma-w and --max-neighbors are for mederos and fleishman");
+  const int maxNeighbors = opt.extra.count("--max-neighbors") ? denoise::positive_integer(opt, "--max-neighbors", 1) : 0;
   const std::vector<denoise::Vec3> raw = denoise::read_input(opt);
   std::vector<Vec3> points(raw.size());
   std::transform(raw.begin(), raw.end(), points.begin(), [](const denoise::Vec3& p) { return Vec3(p[0], p[1], p[2]); });
@@ -119,7 +124,8 @@ int main(int argc, char** argv) {
                   spacing,
         .tolerance = kToleranceSpacings * spacing,
         .passes = passes,
-        .kSeed = kSeed};
+        .kSeed = kSeed,
+        .maxNeighbors = static_cast<std::size_t>(maxNeighbors)};
 
     Denoised result;
     std::vector<double> seconds, neighborSeconds;
@@ -147,7 +153,8 @@ int main(int argc, char** argv) {
       params.insert(params.end(), {{"passes", passes},
                                    {"sigma_g", robustOptions.sigmaG},
                                    {"sigma_w", robustOptions.sigmaW},
-                                   {"k_seed", static_cast<double>(kSeed)}});
+                                   {"k_seed", static_cast<double>(kSeed)},
+                                   {"max_neighbors", static_cast<double>(maxNeighbors)}});
     }
     std::vector<denoise::Timings> more{{"neighbors_seconds", neighborSeconds}};
     if (!spacingSeconds.empty()) more.push_back({"spacing_seconds", spacingSeconds});

@@ -15,6 +15,9 @@ VARIANTS = [  # (record name, column title, is pcflow)
     ("pcflow-fleishman", "fleishman", True),
     ("pcflow-fleishman-3", "fleishman ×3", True),
     ("pcflow-mls", "MLSProject", True),
+    ("pcflow-mederos-k", "mederos ≤K", True),
+    ("pcflow-mederos-3-k", "mederos ×3 ≤K", True),
+    ("pcflow-fleishman-k", "fleishman ≤K", True),
     ("cgal-jet", "CGAL jet", False),
     ("cgal-bilateral", "CGAL bilateral", False),
     ("cgal-bilateral-mst", "bilateral + MST", False),
@@ -200,17 +203,20 @@ def targets(cases):
     if not big:
         out.append("- (c) speed at 1M points: not measured (no 1M case in this run).")
         return out
-    checks = {"fleishman ≥ 2× faster than the fastest peer": [], "MLSProject ≥ 2× faster than the fastest peer": [],
-              "mederos faster than the fastest peer": [], "peak RSS ≤ CGAL's (each pcflow method)": []}
+    speed = (("fleishman ≥ 2× faster than the fastest peer", "pcflow-fleishman", 2),
+             ("fleishman ≤K ≥ 2× faster than the fastest peer", "pcflow-fleishman-k", 2),
+             ("MLSProject ≥ 2× faster than the fastest peer", "pcflow-mls", 2),
+             ("mederos faster than the fastest peer", "pcflow-mederos", 1),
+             ("mederos ≤K faster than the fastest peer", "pcflow-mederos-k", 1))
+    checks = {name: [] for name, _, _ in speed}
+    checks["peak RSS ≤ CGAL's (each pcflow method)"] = []
     for key in big:
         c = cases[key]
         peer_secs = [(seconds(c.get(v)), v) for v in PEERS if seconds(c.get(v)) is not None]
         if not peer_secs:
             continue
         fastest, fv = min(peer_secs)
-        for name, variant, factor in (("fleishman ≥ 2× faster than the fastest peer", "pcflow-fleishman", 2),
-                                      ("MLSProject ≥ 2× faster than the fastest peer", "pcflow-mls", 2),
-                                      ("mederos faster than the fastest peer", "pcflow-mederos", 1)):
+        for name, variant, factor in speed:
             s = seconds(c.get(variant))
             if s is not None:
                 checks[name].append((fastest / s, factor, key, s, fastest, fv))

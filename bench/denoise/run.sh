@@ -12,7 +12,8 @@
 # build-bench, configured with PCFLOW_BUILD_BENCH=ON), SIZES (default
 # "100000 1000000"), LARGE_CASES (e.g. "sphere:isotropic:0.005
 # cube:isotropic:0.005": only these at 1M points, run first), SHAPES (the
-# shapes, default all), APPEND=1 (add to results.jsonl). Installs the
+# shapes, default all), APPEND=1 (add to results.jsonl), ONLY (the variants
+# to run, e.g. "pcflow-mederos-k cgal-jet"; default all). Installs the
 # peers from Debian when missing (libcgal-dev,
 # libpcl-dev: the core build never needs them), builds what is missing,
 # writes the data through bench/denoise/noisy.yaml (Sample -> AddNoise ->
@@ -108,6 +109,7 @@ pinned() { OMP_NUM_THREADS="$t" taskset -c "0-$((t - 1))" "$@"; }
 variant() {
   local name="$1" line scored
   shift
+  [[ -z "${ONLY:-}" || " $ONLY " == *" $name "* ]] || return 0
   local o="$work/out.bin" nrm="$work/normals.bin"
   rm -f "$o" "$nrm"
   if line=$(pinned "$@" "$input" --out "$o" --normals-out "$nrm" --threads "$t" --k "$k"); then
@@ -142,6 +144,10 @@ for c in "${cases[@]}"; do
   variant pcflow-fleishman "$harness_pcflow" fleishman --spacing "$spacing"
   variant pcflow-fleishman-3 "$harness_pcflow" fleishman --spacing "$spacing" --passes 3
   variant pcflow-mls "$harness_pcflow" mls --spacing "$spacing"
+  # the same neighborhood size as CGAL's: grown nearest-first, at most K points
+  variant pcflow-mederos-k "$harness_pcflow" mederos --spacing "$spacing" --max-neighbors "$k"
+  variant pcflow-mederos-3-k "$harness_pcflow" mederos --spacing "$spacing" --passes 3 --max-neighbors "$k"
+  variant pcflow-fleishman-k "$harness_pcflow" fleishman --spacing "$spacing" --max-neighbors "$k"
   variant cgal-jet "$peers/cgal_denoise" jet
   variant cgal-bilateral "$peers/cgal_denoise" bilateral --sharpness-angle 25
   variant cgal-bilateral-mst "$peers/cgal_denoise" bilateral --sharpness-angle 25 --orient mst

@@ -47,4 +47,10 @@ inline std::size_t orientByMstWork(std::size_t pointCount) { return 2 * pointCou
 
 Orientation orientTowardViewpoint(Positions points, std::span<const Vec3> normals, const Vec3& viewpoint);
 
+// Negates each normal, and the signed length measured along it, where it
+// disagrees with its point's reference normal (both usable): how a filter
+// whose normals have no sign keeps a file's outward normals outward. Returns
+// the count negated. std::invalid_argument when the sizes disagree.
+std::size_t orientLike(std::span<Vec3> normals, std::span<double> signedLengths, std::span<const Vec3> reference);
+
 }  // namespace pcflow

@@ -47,7 +47,23 @@ FaceGeometry checkedFaceGeometry(std::span<const Vec3> vertices, std::span<const
   return faces;
 }
 
-std::vector<std::array<Index, 2>> sharpEdgesOf(std::span<const std::array<Index, 3>> triangles,
+// Each vertex's stand-in: the lowest index at the same position. Readers
+// (ReadMesh, OpenMesh) keep a face that would make the mesh non-manifold, or
+// that is wound against its neighbour, on copies of its vertices: the edges
+// are found on the stand-ins, so such a face still meets its neighbours.
+std::vector<Index> weldedVertices(std::span<const Vec3> vertices) {
+  std::vector<Index> order(vertices.size());
+  for (std::size_t v = 0; v < order.size(); ++v) order[v] = static_cast<Index>(v);
+  auto key = [&](Index v) { return std::tie(vertices[v].x(), vertices[v].y(), vertices[v].z()); };
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return std::tuple(key(a), a) < std::tuple(key(b), b); });
+  std::vector<Index> standIn(vertices.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    standIn[order[i]] = i > 0 && key(order[i]) == key(order[i - 1]) ? standIn[order[i - 1]] : order[i];
+  return standIn;
+}
+
+std::vector<std::array<Index, 2>> sharpEdgesOf(std::span<const Vec3> vertices,
+                                                std::span<const std::array<Index, 3>> triangles,
                                                 const FaceGeometry& faces, const SharpEdgeOptions& options) {
   if (!(options.sharpAngleDegrees > 0 && options.sharpAngleDegrees <= 180))
     throw std::invalid_argument("mesh sampling: the sharp-edge angle must be in (0, 180] degrees, not " +
@@ -58,12 +74,13 @@ std::vector<std::array<Index, 2>> sharpEdgesOf(std::span<const std::array<Index,
     Index low, high, face;
     bool forward;
   };
+  const std::vector<Index> standIn = weldedVertices(vertices);
   std::vector<FaceEdge> edges;
   edges.reserve(3 * triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     if (!(faces.area[t] > 0)) continue;
     for (std::size_t k = 0; k < 3; ++k) {
-      const Index from = triangles[t][k], to = triangles[t][(k + 1) % 3];
+      const Index from = standIn[triangles[t][k]], to = standIn[triangles[t][(k + 1) % 3]];
       edges.push_back({std::min(from, to), std::max(from, to), static_cast<Index>(t), from < to});
     }
   }
@@ -97,7 +114,7 @@ std::vector<std::array<Index, 2>> sharpEdgesOf(std::span<const std::array<Index,
 std::vector<std::array<Index, 2>> findSharpEdges(std::span<const Vec3> vertices,
                                                  std::span<const std::array<Index, 3>> triangles,
                                                  const SharpEdgeOptions& options) {
-  return sharpEdgesOf(triangles, checkedFaceGeometry(vertices, triangles), options);
+  return sharpEdgesOf(vertices, triangles, checkedFaceGeometry(vertices, triangles), options);
 }
 
 SampledMesh sampleMesh(std::span<const Vec3> vertices, std::span<const std::array<Index, 3>> triangles,
@@ -118,7 +135,7 @@ SampledMesh sampleMesh(std::span<const Vec3> vertices, std::span<const std::arra
     throw std::invalid_argument("mesh sampling: the mesh has no face of positive area (" +
                                 std::to_string(triangles.size()) + " triangles)");
 
-  std::vector<std::array<Index, 2>> sharp = sharpEdgesOf(triangles, faces, options.edges);
+  std::vector<std::array<Index, 2>> sharp = sharpEdgesOf(vertices, triangles, faces, options.edges);
   SampledMesh result;
   result.sharpEdgeCount = sharp.size();
   const SegmentSetDistance edges(std::vector<Vec3>(vertices.begin(), vertices.end()), std::move(sharp));

@@ -15,6 +15,10 @@
 // an open surface rather than a crease of it: sharp only with
 // `sharpBoundary`. Faces of zero area take no part: they get no samples and
 // give no edges (so their neighbours' edges border on nothing there).
+// Vertices at the same position count as one: readers keep a non-manifold
+// or wrongly wound face on copies of its vertices, and it still shares its
+// edges with its neighbours here. Edges are reported by the lowest index
+// at each position.
 //
 // Edge distance: the Euclidean distance from the sample to the nearest
 // point of any sharp edge (a segment), exact to rounding, through an

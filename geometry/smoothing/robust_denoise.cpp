@@ -77,10 +77,12 @@ RobustDenoised robustDenoise(Positions points, const NeighborLists& neighbors, c
   const std::size_t kSeed = std::min(options.kSeed, n - 1);
 
   RobustDenoised result;
-  result.normal.resize(n);
-  result.status.resize(n);
+  result.normal.assign(n, Vec3::Zero());
+  result.status.assign(n, FitStatus::undefined);
   std::vector<Vec3> current(points.begin(), points.end());
   std::vector<Vec3> next(n);
+  std::vector<Vec3> passNormal(n);
+  std::vector<FitStatus> passStatus(n);
   NeighborLists grown;
   for (int pass = 0; pass < options.passes; ++pass) {
     if (pass > 0)
@@ -96,11 +98,21 @@ RobustDenoised robustDenoise(Positions points, const NeighborLists& neighbors, c
           thread_local RobustNeighborhood hood;
           hood.init(current[i], options.sigmaG, options.sigmaW);
           for (Index j : lists.of(i)) hood.add(current[j]);
-          result.status[i] = denoisePoint(hood, current[i], options, normalOptions, next[i], result.normal[i]);
+          passStatus[i] = denoisePoint(hood, current[i], options, normalOptions, next[i], passNormal[i]);
         },
         progress);
     std::size_t unmoved = 0;
-    for (FitStatus status : result.status) unmoved += status == FitStatus::undefined;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (passStatus[i] != FitStatus::undefined) {
+        result.status[i] = passStatus[i];
+        result.normal[i] = passNormal[i];
+      } else {
+        ++unmoved;
+        // moved by an earlier pass, not by this one: keep that pass's
+        // normal, and say the point's last pass could not place it
+        if (result.status[i] != FitStatus::undefined) result.status[i] = FitStatus::unstable;
+      }
+    }
     result.unmoved.push_back(unmoved);
     current.swap(next);
   }

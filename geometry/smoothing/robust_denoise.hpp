@@ -69,9 +69,14 @@ struct RobustDenoised {
   // position = input + displacement * normal; after several, the move's
   // length (each pass moves along its own normal).
   std::vector<double> displacement;
-  // The last pass's n: unit, unoriented; zero where undefined.
+  // The last pass's n: unit, unoriented. Where the last pass could not
+  // place the point but an earlier one did, that earlier pass's n (status
+  // unstable); zero where no pass placed it (status undefined: the point
+  // never moved).
   std::vector<Vec3> normal;
-  // The last pass's neighborhood, graded as RobustNeighborhood::robustNormal.
+  // The last pass's neighborhood, graded as RobustNeighborhood::robustNormal;
+  // unstable where only an earlier pass placed the point, undefined where
+  // none did.
   std::vector<FitStatus> status;
   // Per pass, the points whose neighborhood was undefined (fewer than 3
   // neighbors, or degenerate): those stayed where they were in that pass.

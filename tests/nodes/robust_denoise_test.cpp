@@ -213,3 +213,26 @@ TEST_CASE("RobustDenoise: method mls with passes other than 1 is refused", "[nod
   CHECK_THAT(test::runError(denoisePipeline("method: mls, passes: 2")),
              Catch::Contains("passes: method mls runs one pass"));
 }
+
+TEST_CASE("RobustDenoise: the input's normals give the output normals their signs", "[nodes][robust_denoise]") {
+  // Sample's normals point outward; AddNoise keeps them
+  const auto result = test::runPipeline(denoisePipeline("method: mederos"));
+  const auto& noisy = result.output("noisy").as<PointCloud>();
+  const auto& cloud = result.output("denoised").as<PointCloud>();
+  const auto normal = cloud.vectors("normal");
+  const auto displacement = cloud.scalars("displacement");
+  std::size_t outward = 0, defined = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (normal[i].squaredNorm() == 0) continue;
+    ++defined;
+    outward += normal[i].dot(cloud.positions()[i]) > 0;
+    REQUIRE((cloud.positions()[i] - noisy.positions()[i] - displacement[i] * normal[i]).norm() < 1e-12);
+  }
+  CHECK(defined > cloud.size() * 99 / 100);
+  CHECK(outward == defined);
+}
+
+TEST_CASE("RobustDenoise: max_neighbors of 1 or 2 with passes is refused", "[nodes][robust_denoise]") {
+  CHECK_THAT(test::runError(denoisePipeline("passes: 2, max_neighbors: 2")),
+             Catch::Contains("max_neighbors: 2 leaves later passes fewer than the 3 neighbors a plane needs"));
+}

@@ -179,3 +179,21 @@ TEST_CASE("fandisk sampled for the denoising benchmark: on the mesh, sharp edges
   CHECK(std::sqrt((sumAll - sumNear) / (20000 - nearCount)) == Approx(sigma).epsilon(0.04));
   CHECK(near.number(1, "value") < sigma);
 }
+
+TEST_CASE("Sample finds the sharp edges of faces ReadMesh keeps on copied vertices", "[nodes][mesh-sampling]") {
+  // ReadMesh keeps a wrongly wound face, and a third face on an edge, on
+  // copies of their vertices; their edges must still count
+  test::TempDir dir;
+  auto cube = test::cubeMesh(1);
+  std::swap(cube.triangles[0][1], cube.triangles[0][2]);  // one face wound against its neighbours
+  test::writeOff(dir / "flipped.off", cube.vertices, cube.triangles);
+  const auto flipped = test::runPipeline(readMesh(dir / "flipped.off") +
+                                         "  s: { type: Sample, in: { mesh: mesh }, params: { shape: mesh, n: 100 } }\n");
+  CHECK(noteOf(flipped, "s", "sharp_edges") == "12");
+  // a fin on the edge (0, 1) of the flat square 0 1 3 2: three faces there
+  const std::vector<Vec3> vertices{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0, 1}};
+  test::writeOff(dir / "fin.off", vertices, {{0, 1, 3}, {0, 3, 2}, {0, 1, 4}});  // the fin's rim: boundary
+  const auto fin = test::runPipeline(readMesh(dir / "fin.off") +
+                                     "  s: { type: Sample, in: { mesh: mesh }, params: { shape: mesh, n: 100 } }\n");
+  CHECK(noteOf(fin, "s", "sharp_edges") == "1");
+}

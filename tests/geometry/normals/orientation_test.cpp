@@ -101,3 +101,13 @@ TEST_CASE("orientTowardViewpoint turns every normal to the viewpoint", "[orienta
   const Orientation up = orientTowardViewpoint(plane.positions, scrambled(plane.normal, 12), Vec3(0, 0, 10));
   CHECK(agreement(up.normals, plane.normal) == 1.0);
 }
+
+TEST_CASE("orientLike turns normals and their signed lengths to the reference's side", "[orientation]") {
+  std::vector<Vec3> normals{{0, 0, 1}, {0, 0, -1}, {0, 0, 0}, {1, 0, 0}};
+  std::vector<double> lengths{0.5, 0.25, 0.0, -1.0};
+  const std::vector<Vec3> reference{{0, 0, 1}, {0, 0.1, 1}, {0, 0, 1}, {0, 0, 0}};
+  CHECK(orientLike(normals, lengths, reference) == 1);
+  CHECK(normals == std::vector<Vec3>{{0, 0, 1}, {0, 0, 1}, {0, 0, 0}, {1, 0, 0}});  // zero ones left alone
+  CHECK(lengths == std::vector<double>{0.5, -0.25, 0.0, -1.0});
+  CHECK_THROWS_AS(orientLike(normals, lengths, std::vector<Vec3>(2)), std::invalid_argument);
+}

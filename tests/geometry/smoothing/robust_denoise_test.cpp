@@ -257,7 +257,10 @@ TEST_CASE("robust denoise: passes rerun the filter on neighborhoods grown on the
   std::size_t turned = 0;
   for (std::size_t i = 0; i < cube.points.size(); ++i) {
     REQUIRE(both.position[i] == second.position[i]);
-    REQUIRE(both.normal[i] == second.normal[i]);
+    // a point pass 2 could not place keeps pass 1's normal
+    const bool fromFirst = second.status[i] == FitStatus::undefined;
+    REQUIRE(both.normal[i] == (fromFirst ? first.normal[i] : second.normal[i]));
+    if (fromFirst) continue;
     // displacement is the total move, signed by the last normal: the move
     // of the second pass is along its own normal, so the total one is not
     // along either, and its component along the last normal is shorter
@@ -428,4 +431,27 @@ TEST_CASE("robust denoise: bad input gets a clear error", "[robust_denoise]") {
   withNan[3].z() = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH(robustDenoise(withNan, lists, good), Catch::Contains("point 3 has a non-finite coordinate"));
   CHECK_THROWS_WITH(parseDenoiseMethod("bilateral"), Catch::Contains("valid methods are mederos, fleishman"));
+}
+
+TEST_CASE("robust denoise: a point only an earlier pass moved keeps that pass's normal, unstable", "[robust_denoise]") {
+  // later passes keep only the point itself (maxNeighbors 1): none of them
+  // can place a point, so each keeps the first pass's move and normal
+  const auto cube = test::noisyCube(1500, 1, 0.01, 18);
+  const RobustDenoiseOptions one{.sigmaG = 0.05, .sigmaW = 0.15, .tolerance = 1e-5};
+  RobustDenoiseOptions starved = one;
+  starved.passes = 2;
+  starved.maxNeighbors = 1;
+  const NeighborLists lists = grownAll(cube.points, {.radius = 0.15});
+  const RobustDenoised first = robustDenoise(cube.points, lists, one);
+  const RobustDenoised both = robustDenoise(cube.points, lists, starved);
+  CHECK(both.unmoved.back() == cube.points.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < cube.points.size(); ++i) {
+    REQUIRE(both.position[i] == first.position[i]);
+    REQUIRE(both.normal[i] == first.normal[i]);
+    REQUIRE(both.displacement[i] == first.displacement[i]);
+    REQUIRE(both.status[i] == (first.status[i] == FitStatus::undefined ? FitStatus::undefined : FitStatus::unstable));
+    moved += first.status[i] != FitStatus::undefined;
+  }
+  CHECK(moved > cube.points.size() / 2);
 }
