@@ -389,6 +389,13 @@ void Loader::checkFileUses(const Pipeline& pipeline) {
     if (writer == firstWriter.end() || writer->second->node == use->node || dependsOn(use->node, writer->second->node))
       continue;
     const std::string& writerId = writer->second->node;
+    if (dependsOn(writerId, use->node)) {
+      error(writer->second->where,
+            "node '" + writerId + "' writes '" + writer->second->path + "', the file node '" + use->node +
+                "' reads (" + use->where.text() + "): the output would replace its own input",
+            "write the result to another file");
+      continue;
+    }
     error(use->where,
           "node '" + use->node + "' reads '" + use->path + "', which node '" + writerId + "' writes (" +
               writer->second->where.text() + "), but no wires lead from '" + writerId + "' to it",

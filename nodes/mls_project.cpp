@@ -18,7 +18,7 @@ static NodeSpec mlsProjectSpec() {
   return NodeSpec("MLSProject", "Projection onto the moving least-squares surface: reference plane, then a polynomial "
                                 "height over it (Alexa et al. 2003, the MLS smoothing notes)")
       .category("smoothing")
-      .version(1)
+      .version(2)
       .input("points", typeOf<PointCloud>(),
              {.doc = "with `normal` (optional): the output normals take its signs, so outward normals stay outward"})
       .input("neighbors", typeOf<Neighbors>(), {.doc = "built on `points` (KNN or RadiusGraph of the same cloud)"})
@@ -46,7 +46,9 @@ static NodeSpec mlsProjectSpec() {
            "`normal` zero) for those, with fewer distinct neighbors than the polynomial's coefficients (3, 6), a "
            "degenerate neighborhood (on a line, or footprints on a conic for degree 2), a radius so small that too "
            "few neighbors carry weight, or an empty list; the warning counts each cause and says what to change. "
-           "Unstable with fewer than twice the coefficients or when Newton did not converge in 20 steps.");
+           "Unstable with fewer than twice the coefficients, when fewer neighbors than the coefficients carry weight "
+           "in effect ((Σθ)² / Σθ², a radius narrower than the neighborhood), or when Newton did not converge in "
+           "20 steps.");
 }
 
 static void runMlsProject(NodeContext& context) {

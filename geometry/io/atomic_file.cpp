@@ -122,10 +122,20 @@ struct AtomicFile::Impl {
   }
 };
 
-AtomicFile::AtomicFile(const std::filesystem::path& finalPath) : impl_(std::make_unique<Impl>()) {
+AtomicFile::AtomicFile(const std::filesystem::path& requestedPath) : impl_(std::make_unique<Impl>()) {
   Impl& impl = *impl_;
-  impl.finalPath = finalPath;
   std::error_code ignored;
+  // A symbolic link is written through, as cp and other tools do: its
+  // target gets the new bytes and the link stays a link.
+  // A dangling link gets its target created; 40 hops at most, as the kernel.
+  std::filesystem::path finalPath = requestedPath;
+  for (int hop = 0; hop < 40 && std::filesystem::is_symlink(finalPath, ignored); ++hop) {
+    std::error_code unreadable;
+    const std::filesystem::path target = std::filesystem::read_symlink(finalPath, unreadable);
+    if (unreadable) break;
+    finalPath = target.is_absolute() ? target : finalPath.parent_path() / target;
+  }
+  impl.finalPath = finalPath;
   if (std::filesystem::is_directory(finalPath, ignored)) cannotWrite(finalPath, "it is a folder");
   const std::filesystem::path folder =
       finalPath.has_parent_path() ? finalPath.parent_path() : std::filesystem::path(".");

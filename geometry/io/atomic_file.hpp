@@ -23,6 +23,8 @@ struct CommittedFile {
 // flushes, fsyncs and renames it onto the final name; if commit() is never
 // reached (an exception, a cancelled run) the destructor removes it, and the
 // final name keeps whatever it held before.
+// A final name that is a symbolic link is written through: the bytes go to
+// the link's target (path() and the result name it), the link stays.
 class AtomicFile {
  public:
   // FormatError "cannot write 'PATH': ..." when the folder does not exist, is

@@ -173,20 +173,36 @@ constexpr double energyRounding = 1e-13;
 // `needed` and below half their number: the default kernel (h the farthest
 // neighbor, every w in [e^-1, 1]) never goes below 4 e^-1 / (1 + e^-1)^2 =
 // 0.79 of it, so only a kernel narrower than the neighborhood does.
-MlsUndefinedCause failureCause(std::span<const Vec3> offsets, std::span<const double> weights, std::size_t needed) {
-  std::size_t others = 0, distinct = 0;
+// Kish's effective number of the neighbors other than the point itself,
+// (sum w)^2 / sum w^2, and how many they are.
+struct WeightedOthers {
+  double effective = 0;
+  std::size_t count = 0;
+};
+
+WeightedOthers weightedOthers(std::span<const Vec3> offsets, std::span<const double> weights) {
+  WeightedOthers others;
   double sum = 0, squares = 0;
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     if (offsets[i] == Vec3::Zero()) continue;
-    ++others;
+    ++others.count;
     sum += weights[i];
     squares += weights[i] * weights[i];
-    distinct += std::find(offsets.begin(), offsets.begin() + std::ptrdiff_t(i), offsets[i]) == offsets.begin() + std::ptrdiff_t(i);
   }
+  others.effective = squares > 0 ? sum * sum / squares : 0;
+  return others;
+}
+
+MlsUndefinedCause failureCause(std::span<const Vec3> offsets, std::span<const double> weights, std::size_t needed) {
+  std::size_t distinct = 0;
+  for (std::size_t i = 0; i < offsets.size(); ++i)
+    distinct += offsets[i] != Vec3::Zero() &&
+                std::find(offsets.begin(), offsets.begin() + std::ptrdiff_t(i), offsets[i]) == offsets.begin() + std::ptrdiff_t(i);
   if (distinct < needed) return MlsUndefinedCause::tooFewNeighbors;
-  const double effective = squares > 0 ? sum * sum / squares : 0;
-  return effective < double(needed) && effective < 0.5 * double(others) ? MlsUndefinedCause::narrowKernel
-                                                                       : MlsUndefinedCause::degenerate;
+  const WeightedOthers others = weightedOthers(offsets, weights);
+  return others.effective < double(needed) && others.effective < 0.5 * double(others.count)
+             ? MlsUndefinedCause::narrowKernel
+             : MlsUndefinedCause::degenerate;
 }
 
 // Step 1 on scaled offsets (kernel exp(-c |a|^2)): Newton's method with
@@ -305,7 +321,11 @@ MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& que
   result.position = position;
   result.displacement = reach * move;
   result.normal = normal;
-  result.status = worse(plane.status, heightStatus);
+  // a kernel narrower than the neighborhood leaves fewer neighbors carrying
+  // weight than the polynomial has coefficients: a fit, but a shaky one
+  const bool fewWeighted =
+      weightedOthers(offsets, weights).effective < double(HeightFieldFit::coefficientCount(options.degree));
+  result.status = worse(worse(plane.status, heightStatus), fewWeighted ? FitStatus::unstable : FitStatus::stable);
   result.cause = MlsUndefinedCause::none;
   return result;
 }

@@ -942,6 +942,19 @@ TEST_CASE("loader: reading a file another node writes, with no wires between the
                              std::to_string(columnOf(save, file)) + "), but no wires lead from 'save' to it");
 }
 
+TEST_CASE("loader: a node writing the file its own input was read from is an error that says so", "[graph]") {
+  test::TempDir folder;
+  const std::string file = (folder / "scan.xyz").string();
+  test::writeFile(file, "0 0 0\n1 0 0\n0 1 0\n");
+  const std::string read = "  read: { type: ReadPoints, params: { path: " + file + " } }";
+  const std::string save = "  save: { type: WritePoints, in: { points: read }, params: { path: " + file + ", format: xyz } }";
+  const Diagnostic error = onlyError(yaml({"pcflow: 1", "nodes:", read, save}), builtins());
+  checkAt(error, 4, columnOf(save, file));
+  CHECK(error.message == "node 'save' writes '" + file + "', the file node 'read' reads (<string>:3:" +
+                             std::to_string(columnOf(read, file)) + "): the output would replace its own input");
+  CHECK(error.hint == "write the result to another file");
+}
+
 TEST_CASE("loader: the built-in nodes load a realistic pipeline", "[graph]") {
   const Pipeline pipeline = loadPipelineText(yaml({
                                                  "pcflow: 1",

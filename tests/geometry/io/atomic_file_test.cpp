@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <ostream>
 #include <stdexcept>
 
@@ -112,4 +113,27 @@ TEST_CASE("a failing commit throws, keeps the old name free and removes the temp
   const FormatError error = formatErrorOf([&] { output.commit(); });
   CHECK_THAT(error.what(), Contains("cannot write '" + file.string() + "'"));
   CHECK_FALSE(std::filesystem::exists(output.tempPath()));
+}
+
+TEST_CASE("AtomicFile writes through a symbolic link: the target changes, the link stays", "[io]") {
+  TempDir dir;
+  writeFile(dir / "target.ply", "old");
+  std::filesystem::create_directory(dir / "links");
+  std::filesystem::create_symlink("../target.ply", dir / "links" / "out.ply");
+  AtomicFile output(dir / "links" / "out.ply");
+  output.stream() << "new";
+  output.commit();
+  CHECK(std::filesystem::is_symlink(dir / "links" / "out.ply"));
+  CHECK(readFile(dir / "target.ply") == "new");
+  CHECK(readFile(dir / "links" / "out.ply") == "new");
+  auto entries = dir.entries();
+  std::sort(entries.begin(), entries.end());
+  CHECK(entries == std::vector<std::string>{"links", "target.ply"});
+  // a dangling link gets its target created
+  std::filesystem::create_symlink("fresh.ply", dir / "dangling.ply");
+  AtomicFile fresh(dir / "dangling.ply");
+  fresh.stream() << "x";
+  fresh.commit();
+  CHECK(std::filesystem::is_symlink(dir / "dangling.ply"));
+  CHECK(readFile(dir / "fresh.ply") == "x");
 }

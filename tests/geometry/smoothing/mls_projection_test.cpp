@@ -550,3 +550,22 @@ TEST_CASE("MLS projection of degree 2 on footprints along a conic is undefined, 
     REQUIRE(plane.positions[i].allFinite());
   }
 }
+
+TEST_CASE("MLS projection with a kernel narrower than the neighborhood is unstable, never stable", "[mls_projection]") {
+  // h = half the spacing: beyond the point itself, the nearest neighbors
+  // weigh e^-4 and the others nothing, fewer in effect than the quadric's
+  // 6 coefficients; such fits tilted normals by more than 45 degrees while
+  // reported stable. With h the farthest neighbor (auto) they are stable.
+  const double step = 0.1;
+  const std::vector<Vec3> points = noisyPlane(40, step, 0.2 * step, 11);
+  const NeighborLists lists = knnAll(points, {.k = 16});
+  const MlsProjection narrow = mlsProject(points, lists, {.radius = 0.5 * step, .degree = 2});
+  const MlsProjection wide = mlsProject(points, lists, {.radius = 0, .degree = 2});
+  std::size_t narrowStable = 0, wideStable = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    narrowStable += narrow.status[i] == FitStatus::stable;
+    wideStable += wide.status[i] == FitStatus::stable;
+  }
+  CHECK(narrowStable == 0);
+  CHECK(wideStable == points.size());
+}
