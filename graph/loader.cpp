@@ -343,7 +343,11 @@ void Loader::parseParam(const Param& param, const YAML::Node& written, SourceLoc
 
 void Loader::noteFileUse(const PipelineNode& node, const Param& param, const SourceLocation& where) {
   const std::string& path = std::get<std::string>(node.params.at(param.name()));
-  fileUses_[{node.id, param.name()}] = {node.id, param.kind(), path, absoluteNormalPath(path), resolvedPath(path),
+  // an output through a symbolic link writes its target (AtomicFile), so
+  // outputs compare by the file they reach
+  const bool writes = param.kind() == ParamKind::outputPath;
+  fileUses_[{node.id, param.name()}] = {node.id, param.kind(), path,
+                                        writes ? resolvedPath(path) : absoluteNormalPath(path), resolvedPath(path),
                                         where};
 }
 

@@ -55,10 +55,12 @@ TEST_CASE("two writers of one file through a linked folder are rejected at load"
     CHECK_THAT(result.err, Catch::Contains("also writes"));
     CHECK(validate(work, twoWriters("x.ply", "sub/../x.ply")).exitCode == 0);
   }
-  SECTION("a link as the name itself is another entry: the write replaces the link") {
+  SECTION("a link as the name itself writes its target: the same file") {
     writeFile(work / "out/target.ply", "");
     fs::create_symlink("target.ply", work / "out/named.ply");
-    CHECK(validate(work, twoWriters("out/target.ply", "out/named.ply")).exitCode == 0);
+    const auto result = validate(work, twoWriters("out/target.ply", "out/named.ply"));
+    CHECK(result.exitCode == 2);
+    CHECK_THAT(result.err, Catch::Contains("also writes"));
   }
 }
 
@@ -73,7 +75,8 @@ TEST_CASE("reading, through a link, a file another node writes is rejected at lo
   const auto result = validate(work, pipeline);
   INFO(result.err);
   CHECK(result.exitCode == 2);
-  CHECK_THAT(result.err, Catch::Contains("reads 'alias.xyz', which node 'save' writes"));
+  CHECK_THAT(result.err, Catch::Contains("writes 'in.xyz', the file node 'read' reads"));
+  CHECK_THAT(result.err, Catch::Contains("the output would replace its own input"));
 }
 
 TEST_CASE("an input that is a FIFO is rejected at load instead of waiting for a writer", "[cli]") {
