@@ -31,7 +31,8 @@ NeighborLists grownAll(const KdTree& tree, const GrownOptions& options, const Pr
   const NeighborLists steps = knnAll(tree, {.k = options.kSeed, .includeSelf = false});
   const double sqRadius = options.radius * options.radius;
 
-  std::vector<std::vector<std::pair<double, Index>>> lists(n);
+  // indices only: the distances are needed for the sort, not kept
+  std::vector<std::vector<Index>> lists(n);
   parallelFor(n, [&](std::size_t q) {
     // `seen` marks the points met for this query; a thread's marks are
     // cleared after each query, so the vector is reused without refilling.
@@ -87,8 +88,8 @@ NeighborLists grownAll(const KdTree& tree, const GrownOptions& options, const Pr
     if (taken.size() > others) taken.resize(others);
     auto& list = lists[q];
     list.reserve(taken.size() + 1);
-    if (options.includeSelf) list.emplace_back(0.0, static_cast<Index>(q));
-    list.insert(list.end(), taken.begin(), taken.end());
+    if (options.includeSelf) list.push_back(static_cast<Index>(q));
+    for (const auto& [distance, p] : taken) list.push_back(p);
   }, progress, 256);
 
   NeighborLists result;
@@ -96,7 +97,7 @@ NeighborLists grownAll(const KdTree& tree, const GrownOptions& options, const Pr
   for (std::size_t q = 0; q < n; ++q) result.offsets[q + 1] = result.offsets[q] + lists[q].size();
   result.indices.resize(result.offsets.back());
   for (std::size_t q = 0; q < n; ++q)
-    for (std::size_t j = 0; j < lists[q].size(); ++j) result.indices[result.offsets[q] + j] = lists[q][j].second;
+    std::copy(lists[q].begin(), lists[q].end(), result.indices.begin() + static_cast<std::ptrdiff_t>(result.offsets[q]));
   return result;
 }
 
