@@ -22,6 +22,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addCompare(registry);
   nodes::addSurfaceDistance(registry);
   nodes::addWritePoints(registry);
+  nodes::addWriteMesh(registry);
   nodes::addWriteTable(registry);
   nodes::addRender(registry);
 }

@@ -22,6 +22,7 @@ void addOrientNormals(Registry& registry);
 void addCompare(Registry& registry);
 void addSurfaceDistance(Registry& registry);
 void addWritePoints(Registry& registry);
+void addWriteMesh(Registry& registry);
 void addWriteTable(Registry& registry);
 void addRender(Registry& registry);
 

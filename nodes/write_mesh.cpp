@@ -1,0 +1,71 @@
+// WriteMesh: a Mesh as PLY (binary or ascii), OFF, OBJ or STL through
+// OpenMesh's writers; written to a temporary name and renamed when complete.
+#include "pcflow/geometry/io/mesh_writing.hpp"
+
+#include <algorithm>
+
+#include "pcflow/graph/mesh.hpp"
+#include "pcflow/nodes/node_list.hpp"
+#include "pcflow/nodes/output_file.hpp"
+
+namespace pcflow::nodes {
+
+static NodeSpec writeMeshSpec() {
+  return NodeSpec("WriteMesh", "Write a triangle mesh as PLY (binary or ascii), OFF, OBJ or STL")
+      .category("sinks")
+      .version(1)
+      .input("mesh", typeOf<Mesh>())
+      .param(Param::outputPath("path").doc("the file to write; its folder is created"))
+      .param(Param::choice("format", {"auto", "ply", "ply_ascii", "off", "obj", "stl"}).def("auto").doc(
+          "auto: from the extension (.off, .obj, .stl; otherwise binary ply)"))
+      .doc("Vertices in the mesh's order and its triangles. What each format keeps of the vertex columns: PLY "
+           "(x y z as doubles) `normal` and `color`; OFF (17 significant digits, NOFF/COFF) `normal` and `color`; "
+           "OBJ (17 digits, `vn` lines) `normal`; STL (binary, float positions, facet normals from the triangles) "
+           "neither. `color` is 3 values in 0..255. Other columns, face columns included, are not written (a "
+           "warning names them). The file appears complete or not at all.");
+}
+
+static MeshFormat meshFormat(const std::string& format, const std::filesystem::path& path) {
+  std::string name = format;
+  if (format == "auto") {
+    const std::string extension = lowercaseExtension(path);  // ".off", or empty
+    name = extension.empty() ? "" : extension.substr(1);
+  }
+  if (name == "off") return MeshFormat::off;
+  if (name == "obj") return MeshFormat::obj;
+  if (name == "stl") return MeshFormat::stl;
+  if (name == "ply_ascii") return MeshFormat::ply_ascii;
+  return MeshFormat::ply;
+}
+
+static void runWriteMesh(NodeContext& context) {
+  const Mesh& mesh = context.in<Mesh>("mesh");
+  const std::filesystem::path path = context.text("path");
+  const MeshFormat format = meshFormat(context.text("format"), path);
+  const std::vector<std::string> kept = meshColumnsKept(format);
+  std::vector<std::string> dropped;
+  TriangleMeshView view;
+  const std::vector<Vec3> vertices = mesh.vertices();
+  const std::vector<std::array<Index, 3>> triangles = mesh.triangles();
+  view.vertices = vertices;
+  view.triangles = triangles;
+  for (const Column& column : mesh.vertexColumns()) {
+    if (std::find(kept.begin(), kept.end(), column.name()) != kept.end() && column.width() == 3)
+      view.vertexColumns.push_back(column.view());
+    else if (column.name() != Mesh::kOrigin)
+      dropped.push_back(column.name());
+  }
+  for (const Column& column : mesh.faceColumns()) dropped.push_back("face " + column.name());
+  if (!dropped.empty()) {
+    std::string names;
+    for (const auto& name : dropped) names += (names.empty() ? "" : ", ") + name;
+    context.warn("this format does not keep these columns, they are not written: " + names);
+  }
+  context.throwIfCancelled();
+  createOutputFolder(path);
+  context.wrote(writeMesh(view, path, format));
+}
+
+void addWriteMesh(Registry& registry) { registry.add(writeMeshSpec(), runWriteMesh); }
+
+}  // namespace pcflow::nodes
