@@ -79,7 +79,7 @@ TEST_CASE("writeMesh writes binary STL: float positions, the same triangles", "[
   const Octahedron octahedron;
   TempDir dir;
   writeMesh(octahedron.view(), dir / "m.stl", MeshFormat::stl);
-  OpenMesh::TriMesh read;
+  OpenMesh::TriMesh_ArrayKernelT<> read;
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Binary;
   REQUIRE(OpenMesh::IO::read_mesh(read, (dir / "m.stl").string(), options));
   REQUIRE(read.n_vertices() == octahedron.vertices.size());
