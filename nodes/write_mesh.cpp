@@ -19,10 +19,11 @@ static NodeSpec writeMeshSpec() {
       .param(Param::choice("format", {"auto", "ply", "ply_ascii", "off", "obj", "stl"}).def("auto").doc(
           "auto: from the extension (.off, .obj, .stl; otherwise binary ply)"))
       .doc("Vertices in the mesh's order and its triangles. What each format keeps of the vertex columns: PLY "
-           "(x y z as doubles) `normal` and `color`; OFF (17 significant digits, NOFF/COFF) `normal` and `color`; "
-           "OBJ (17 digits, `vn` lines) `normal`; STL (binary, float positions, facet normals from the triangles) "
-           "neither. `color` is 3 values in 0..255. Other columns, face columns included, are not written (a "
-           "warning names them). The file appears complete or not at all.");
+           "every one, in its own type (x y z as doubles; ReadMesh reads them back, `origin` included); OBJ "
+           "`normal` (`vn` lines); OFF and STL none. Positions read back as the same doubles from PLY, OFF and "
+           "OBJ (17 significant digits); STL is binary with float positions and facet normals. Columns a format "
+           "does not keep, face columns included, are not written, and a warning names them. The file appears "
+           "complete or not at all.");
 }
 
 static MeshFormat meshFormat(const std::string& format, const std::filesystem::path& path) {
@@ -42,7 +43,6 @@ static void runWriteMesh(NodeContext& context) {
   const Mesh& mesh = context.in<Mesh>("mesh");
   const std::filesystem::path path = context.text("path");
   const MeshFormat format = meshFormat(context.text("format"), path);
-  const std::vector<std::string> kept = meshColumnsKept(format);
   std::vector<std::string> dropped;
   TriangleMeshView view;
   const std::vector<Vec3> vertices = mesh.vertices();
@@ -50,7 +50,7 @@ static void runWriteMesh(NodeContext& context) {
   view.vertices = vertices;
   view.triangles = triangles;
   for (const Column& column : mesh.vertexColumns()) {
-    if (std::find(kept.begin(), kept.end(), column.name()) != kept.end() && column.width() == 3)
+    if (meshFormatKeeps(format, column.name(), column.width()))
       view.vertexColumns.push_back(column.view());
     else if (column.name() != Mesh::kOrigin)
       dropped.push_back(column.name());

@@ -429,6 +429,8 @@ void writePly(const PointsView& points, std::ostream& out, PlyEncoding encoding,
   buffer += " 1.0\ncomment written by pcflow\nelement vertex " + std::to_string(pointCount) + "\n";
   for (const OutProperty& property : properties)
     buffer += std::string("property ") + plyTypeName(property.type) + " " + property.name + "\n";
+  if (!points.triangles.empty())
+    buffer += "element face " + std::to_string(points.triangles.size()) + "\nproperty list uchar int vertex_indices\n";
   buffer += "end_header\n";
 
   constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
@@ -460,6 +462,19 @@ void writePly(const PointsView& points, std::ostream& out, PlyEncoding encoding,
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();
       if (progress) progress(i + 1 - std::exchange(reported, i + 1));
+    }
+  }
+  for (const auto& triangle : points.triangles) {
+    if (encoding == PlyEncoding::ascii) {
+      buffer += "3 " + std::to_string(triangle[0]) + " " + std::to_string(triangle[1]) + " " +
+                std::to_string(triangle[2]) + "\n";
+    } else {
+      appendLittleEndian(buffer, std::uint8_t{3});
+      for (const Index corner : triangle) appendLittleEndian(buffer, static_cast<std::int32_t>(corner));
+    }
+    if (buffer.size() >= kFlushBytes) {
+      out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      buffer.clear();
     }
   }
   out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));

@@ -1,6 +1,8 @@
 // What point-file readers produce and writers consume: positions plus named
 // per-point columns, in plain vectors (no graph types).
 #pragma once
+#include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,9 @@ struct ColumnData {
 struct PointsView {
   Positions positions;
   std::vector<ColumnView> columns;
+  // A mesh's triangles (indices into positions); writePly adds them as a
+  // face element when there are any.
+  std::span<const std::array<Index, 3>> triangles = {};
 };
 
 struct PointTable {

@@ -3,6 +3,9 @@
 // the final name as it was.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <tuple>
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
@@ -57,18 +60,23 @@ TEST_CASE("writeMesh round trips PLY, OFF and OBJ through readMesh", "[io]") {
     const TriangleMesh read = readMesh(dir / name);
     CHECK(read.vertices == octahedron.vertices);  // exact: doubles, or 17 digits
     CHECK(read.triangles == octahedron.triangles);
+    // PLY keeps every column in its type; OBJ the normals (17 digits); OFF none
     const ColumnData* normal = findColumn(read, "normal");
+    const ColumnData* color = findColumn(read, "color");
+    if (format == MeshFormat::off) {
+      CHECK(normal == nullptr);
+      CHECK(color == nullptr);
+      continue;
+    }
     REQUIRE(normal);
     REQUIRE(normal->values.size() == 3 * octahedron.vertices.size());
     for (std::size_t v = 0; v < octahedron.vertices.size(); ++v)
-      for (int c = 0; c < 3; ++c)
-        CHECK(normal->values.at(3 * v + c) ==
-              Approx(octahedron.normals[v][c]).margin(std::numeric_limits<float>::epsilon()));
-    const ColumnData* color = findColumn(read, "color");
+      for (int c = 0; c < 3; ++c) CHECK(normal->values.at(3 * v + c) == octahedron.normals[v][c]);
     if (format == MeshFormat::obj) {
-      CHECK(color == nullptr);  // OBJ keeps no colours
+      CHECK(color == nullptr);
     } else {
       REQUIRE(color);
+      CHECK(color->type() == ColumnType::u8);
       REQUIRE(color->values.size() == octahedron.colors.size());
       for (std::size_t i = 0; i < octahedron.colors.size(); ++i) CHECK(color->values.at(i) == octahedron.colors[i]);
     }
@@ -84,21 +92,33 @@ TEST_CASE("writeMesh writes binary STL: float positions, the same triangles", "[
   REQUIRE(OpenMesh::IO::read_mesh(read, (dir / "m.stl").string(), options));
   REQUIRE(read.n_vertices() == octahedron.vertices.size());
   REQUIRE(read.n_faces() == octahedron.triangles.size());
-  std::size_t f = 0;
+  // OpenMesh's reader welds the corners and may start a face at another
+  // corner: compare each face as its corners, rotated to start at the least
+  auto canonical = [](std::array<Vec3, 3> corners) {
+    auto less = [](const Vec3& a, const Vec3& b) { return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z()); };
+    std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end(), less), corners.end());
+    return std::tuple(corners[0].x(), corners[0].y(), corners[0].z(), corners[1].x(), corners[1].y(), corners[1].z(),
+                      corners[2].x(), corners[2].y(), corners[2].z());
+  };
+  std::vector<decltype(canonical({}))> got, want;
   for (const auto face : read.faces()) {
-    INFO("face " << f);
-    std::vector<Vec3> corners;
+    std::array<Vec3, 3> corners;
+    std::size_t c = 0;
     for (const auto vertex : face.vertices()) {
+      REQUIRE(c < 3);
       const auto point = read.point(vertex);
-      corners.emplace_back(point[0], point[1], point[2]);
+      corners[c++] = Vec3(point[0], point[1], point[2]);
     }
-    REQUIRE(corners.size() == 3);
-    for (int c = 0; c < 3; ++c) {
-      const Vec3 expected = octahedron.vertices[octahedron.triangles[f][c]].cast<float>().cast<double>();
-      CHECK(corners[c] == expected);
-    }
-    ++f;
+    got.push_back(canonical(corners));
   }
+  for (const auto& t : octahedron.triangles) {
+    std::array<Vec3, 3> corners;
+    for (int c = 0; c < 3; ++c) corners[c] = octahedron.vertices[t[c]].cast<float>().cast<double>();
+    want.push_back(canonical(corners));
+  }
+  std::sort(got.begin(), got.end());
+  std::sort(want.begin(), want.end());
+  CHECK(got == want);  // the same triangles, wound alike, at float precision
 }
 
 TEST_CASE("writeMesh errors leave no file, and the old file untouched", "[io]") {
@@ -115,9 +135,13 @@ TEST_CASE("writeMesh errors leave no file, and the old file untouched", "[io]") 
   view.triangles = bad;
   const auto error = pcflow::test::formatErrorOf([&] { writeMesh(view, dir / "m.ply"); });
   CHECK_THAT(error.what(), Catch::Contains("cannot write") && Catch::Contains("vertex 9"));
-  bad.back() = {0, 2, 4};  // the first triangle again: a third face on its edges
-  const auto nonManifold = pcflow::test::formatErrorOf([&] { writeMesh(view, dir / "m.ply"); });
+  bad.back() = {0, 2, 4};  // the first triangle again: a third face on its edges, which STL cannot hold
+  pcflow::test::writeFile(dir / "m.stl", "old");
+  const auto nonManifold = pcflow::test::formatErrorOf([&] { writeMesh(view, dir / "m.stl", MeshFormat::stl); });
   CHECK_THAT(nonManifold.what(), Catch::Contains("non-manifold"));
-  CHECK(dir.entries() == std::vector<std::string>{"m.ply"});
+  CHECK(pcflow::test::readFile(dir / "m.stl") == "old");
+  auto entries = dir.entries();
+  std::sort(entries.begin(), entries.end());
+  CHECK(entries == std::vector<std::string>{"m.ply", "m.stl"});
   CHECK(pcflow::test::readFile(dir / "m.ply") == "old");
 }
