@@ -11,6 +11,7 @@
 #include "pcflow/nodes/lengths.hpp"
 #include "pcflow/nodes/neighbor_check.hpp"
 #include "pcflow/nodes/node_list.hpp"
+#include "pcflow/nodes/origin_column.hpp"
 
 namespace pcflow::nodes {
 
@@ -66,16 +67,11 @@ static void runMlsProject(NodeContext& context) {
                  " points have no neighbors: left where they are");
   Column status = fitStatusColumn(context, "mls_status", projected.status, "projections",
                                   "those points stay, their normal is zero: " + describeUndefined(projected));
-  PointCloud result = cloud.withPositions(std::move(projected.positions));
-  const Column* origin = cloud.find("origin");
-  if (!origin || origin->width() != 1) {
-    std::vector<std::int32_t> rows(cloud.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<std::int32_t>(i);
-    result = result.with(Column::typed("origin", 1, std::move(rows)));
-  }
-  context.set("points", result.with(Column::scalars("displacement", std::move(projected.displacement)))
-                            .with(Column::vectors("normal", std::move(projected.normal)))
-                            .with(std::move(status)));
+  context.set("points", withOrigin(cloud.withPositions(std::move(projected.positions))
+                                       .with(Column::scalars("displacement", std::move(projected.displacement)))
+                                       .with(Column::vectors("normal", std::move(projected.normal)))
+                                       .with(std::move(status)),
+                                   cloud));
 }
 
 void addMlsProject(Registry& registry) { registry.add(mlsProjectSpec(), runMlsProject); }

@@ -3,7 +3,6 @@
 // Fleishman et al.'s bilateral filter, or (method mls) the MLS projection
 // with the same spatial weight, so that one pipeline compares all three.
 #include <cmath>
-#include <numeric>
 
 #include "pcflow/geometry/normals/orientation.hpp"
 #include "pcflow/geometry/smoothing/mls_projection.hpp"
@@ -14,6 +13,7 @@
 #include "pcflow/nodes/lengths.hpp"
 #include "pcflow/nodes/neighbor_check.hpp"
 #include "pcflow/nodes/node_list.hpp"
+#include "pcflow/nodes/origin_column.hpp"
 
 namespace pcflow::nodes {
 
@@ -52,7 +52,8 @@ static NodeSpec robustDenoiseSpec() {
       .param(Param::boolean("split_starts").def(false).doc(
           "also start the first normal from the two half-neighborhoods' normals and keep the lowest F: keeps "
           "sharp edges with a small sigma_g (about 0.25 spacing, sigma_w 4 spacing; RobustNormal's split_starts), "
-          "changes nothing with the default sigma_g and costs 30-70% more time; false: the paper's n_0 = 0 only"))
+          "changes nothing with the default sigma_g and cost 25-77% more time at 10^6 points of a noisy cube; "
+          "false: the paper's n_0 = 0 only"))
       .param(Param::integer("passes").def(1).min(1).max(100).doc(
           "run the whole filter this many times; passes after the first grow fresh neighborhoods on the moved "
           "points (radius sigma_w, steps to `k_seed` nearest neighbors)"))
@@ -75,16 +76,11 @@ static PointCloud movedCloud(NodeContext& context, const PointCloud& cloud, std:
                              std::vector<double> displacement, std::vector<Vec3> normal,
                              const std::vector<FitStatus>& normalStatus, const std::string& undefinedWhy) {
   Column status = fitStatusColumn(context, "normal_status", normalStatus, "normals", undefinedWhy);
-  PointCloud moved = cloud.withPositions(std::move(position))
-                         .with(Column::scalars("displacement", std::move(displacement)))
-                         .with(Column::vectors("normal", std::move(normal)))
-                         .with(std::move(status));
-  if (!cloud.has("origin")) {
-    std::vector<std::int32_t> origin(cloud.size());
-    std::iota(origin.begin(), origin.end(), 0);
-    moved = moved.with(Column::typed("origin", 1, std::move(origin)));
-  }
-  return moved;
+  return withOrigin(cloud.withPositions(std::move(position))
+                        .with(Column::scalars("displacement", std::move(displacement)))
+                        .with(Column::vectors("normal", std::move(normal)))
+                        .with(std::move(status)),
+                    cloud);
 }
 
 static void runMlsMethod(NodeContext& context, const PointCloud& cloud, const Neighbors& neighbors) {

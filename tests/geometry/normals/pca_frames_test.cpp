@@ -14,8 +14,10 @@
 
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/normals/pca_frames.hpp"
+#include "support/clouds.hpp"
 
 using namespace pcflow;
+using pcflow::test::fibonacciSphere;
 
 namespace {
 
@@ -23,20 +25,6 @@ double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) *
 
 double angleDegrees(const Vec3& a, const Vec3& b) {
   return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))) * 180 / std::numbers::pi;
-}
-
-// Golden-spiral (Fibonacci) points of the unit sphere: z_i = 1 - (2i + 1)/n
-// (equal-area bands), azimuth i times the golden angle pi (3 - sqrt 5).
-std::vector<Vec3> fibonacciSphere(std::size_t n) {
-  const double goldenAngle = std::numbers::pi * (3 - std::sqrt(5.0));
-  std::vector<Vec3> points(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double z = 1 - (2.0 * double(i) + 1) / double(n);
-    const double rho = std::sqrt(1 - z * z);
-    const double phi = goldenAngle * double(i);
-    points[i] = Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
-  }
-  return points;
 }
 
 double worstAngleToRadial(const std::vector<Vec3>& points, const PcaFrames& frames) {

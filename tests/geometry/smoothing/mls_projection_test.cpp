@@ -18,24 +18,12 @@
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/random.hpp"
 #include "pcflow/geometry/smoothing/mls_projection.hpp"
+#include "support/clouds.hpp"
 
 using namespace pcflow;
+using pcflow::test::fibonacciSphere;
 
 namespace {
-
-// Golden-spiral points of the sphere of radius R: z_i = 1 - (2i + 1)/n
-// (equal-area bands), azimuth i times the golden angle.
-std::vector<Vec3> fibonacciSphere(std::size_t n, double radius) {
-  const double goldenAngle = std::numbers::pi * (3 - std::sqrt(5.0));
-  std::vector<Vec3> points(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double z = 1 - (2.0 * double(i) + 1) / double(n);
-    const double rho = std::sqrt(1 - z * z);
-    const double phi = goldenAngle * double(i);
-    points[i] = radius * Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
-  }
-  return points;
-}
 
 // Each point moved along the sphere's normal by N(0, sigma^2).
 std::vector<Vec3> radialNoise(std::vector<Vec3> points, double sigma, std::uint64_t seed) {
