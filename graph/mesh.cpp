@@ -109,6 +109,10 @@ Mesh Mesh::fromArrays(const std::vector<Vec3>& vertices, const std::vector<std::
       if (duplicated) ++*duplicated;
       continue;
     }
+    if (!face.is_valid() && options.nonManifold == NonManifold::drop) {
+      if (duplicated) ++*duplicated;
+      continue;
+    }
     if (!face.is_valid())
       throw std::invalid_argument("triangle (" + std::to_string(triangle[0]) + ", " + std::to_string(triangle[1]) +
                                   ", " + std::to_string(triangle[2]) + ") would make the mesh non-manifold");

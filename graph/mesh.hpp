@@ -31,8 +31,9 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 // neighbour): reject it (std::invalid_argument), or keep it on copies of its
 // three vertices (as OpenMesh's own readers do). Copies take every vertex
 // column's row from the vertex they copy, and `origin` then maps every
-// vertex, copies included, to its source index.
-enum class NonManifoldFaces { reject, duplicateVertices };
+// vertex, copies included, to its source index. Or drop it (a mesher whose
+// own checks are edge-manifold, when OpenMesh's vertex rules refuse a face).
+enum class NonManifoldFaces { reject, duplicateVertices, drop };
 
 struct MeshBuildOptions {
   std::vector<Index> origin{};          // empty, or one index per vertex: the `origin` column
@@ -49,7 +50,8 @@ class Mesh {
   Mesh();
   explicit Mesh(TriMesh mesh, std::vector<Column> vertexColumns = {}, std::vector<Column> faceColumns = {});
   // From plain arrays: vertices and triangles (vertex indices), the columns
-  // of `options`; *duplicated counts the triangles kept on copies.
+  // of `options`; *duplicated counts the triangles kept on copies (dropped,
+  // with NonManifold::drop).
   static Mesh fromArrays(const std::vector<Vec3>& vertices, const std::vector<std::array<Index, 3>>& triangles,
                          MeshBuildOptions options = {}, std::size_t* duplicated = nullptr);
   // An `origin` column; std::invalid_argument for an index past i32's range.

@@ -131,6 +131,21 @@ PointCloud PointCloud::withPositions(std::vector<Vec3> positions) const {
   return result;
 }
 
+PointCloud PointCloud::selectRows(std::span<const Index> rows) const {
+  std::vector<Vec3> positions;
+  positions.reserve(rows.size());
+  for (Index row : rows) positions.push_back(positions_->at(row));
+  std::vector<Column> columns;
+  for (const Column& column : columns_) {
+    const auto width = static_cast<std::size_t>(column.width());
+    ColumnValues values(column.type(), rows.size() * width);
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (std::size_t c = 0; c < width; ++c) values.set(r * width + c, column.at(rows[r], static_cast<int>(c)));
+    columns.push_back(Column::fromValues(column.name(), column.width(), std::move(values)));
+  }
+  return PointCloud(std::make_shared<const std::vector<Vec3>>(std::move(positions)), std::move(columns));
+}
+
 Digest PointCloud::positionsDigest() const {
   std::call_once(positionsMemo_->computed, [this] {
     Hasher hasher;

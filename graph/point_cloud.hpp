@@ -125,6 +125,9 @@ class PointCloud {
   PointCloud with(Column column) const;
   PointCloud without(std::string_view name) const;
   PointCloud withPositions(std::vector<Vec3> positions) const;
+  // The cloud of rows `rows` (each < size(), in that order): positions and
+  // every column, each in its own type.
+  PointCloud selectRows(std::span<const Index> rows) const;
 
  private:
   // What is known of the positions, shared by every cloud sharing them.

@@ -8,6 +8,7 @@
 #include "pcflow/graph/neighbors.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/graph/table.hpp"
+#include "pcflow/graph/trajectory.hpp"
 
 namespace pcflow {
 
@@ -17,6 +18,7 @@ Registry::Registry() {
   addValueType(typeOf<Frames>());
   addValueType(typeOf<Mesh>());
   addValueType(typeOf<Table>());
+  addValueType(typeOf<Trajectory>());
 }
 
 static bool isIdentifier(const std::string& name) {

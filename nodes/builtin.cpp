@@ -19,6 +19,8 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addRobustNormal(registry);
   nodes::addRobustDenoise(registry);
   nodes::addMlsProject(registry);
+  nodes::addMcmStep(registry);
+  nodes::addBackTrack(registry);
   nodes::addCompare(registry);
   nodes::addSurfaceDistance(registry);
   nodes::addWritePoints(registry);

@@ -30,7 +30,11 @@ static double spacingFor(const std::string& param, const std::string& written, c
 
 double resolveLength(NodeContext& context, std::string_view name, const PointCloud& cloud,
                      const std::function<double()>& autoRule) {
-  const Length length = context.length(name);
+  return resolveLength(context, context.length(name), name, cloud, autoRule);
+}
+
+double resolveLength(NodeContext& context, const Length& length, std::string_view name, const PointCloud& cloud,
+                     const std::function<double()>& autoRule) {
   const std::string param(name);
   double value = 0;
   switch (length.unit) {

@@ -15,5 +15,9 @@ namespace pcflow::nodes {
 // for --explain.
 double resolveLength(NodeContext& context, std::string_view name, const PointCloud& cloud,
                      const std::function<double()>& autoRule = {});
+// The same for a length given as a value (an item of a list parameter),
+// noted and named in errors as `name`.
+double resolveLength(NodeContext& context, const Length& length, std::string_view name, const PointCloud& cloud,
+                     const std::function<double()>& autoRule = {});
 
 }  // namespace pcflow::nodes

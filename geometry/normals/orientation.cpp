@@ -183,7 +183,7 @@ Orientation orientTowardViewpoint(Positions points, std::span<const Vec3> normal
 }
 
 std::size_t orientLike(std::span<Vec3> normals, std::span<double> signedLengths, std::span<const Vec3> reference) {
-  if (signedLengths.size() != normals.size() || reference.size() != normals.size())
+  if ((!signedLengths.empty() && signedLengths.size() != normals.size()) || reference.size() != normals.size())
     throw std::invalid_argument("orient like: " + std::to_string(normals.size()) + " normals, " +
                                 std::to_string(signedLengths.size()) + " lengths and " +
                                 std::to_string(reference.size()) + " reference normals");
@@ -191,7 +191,7 @@ std::size_t orientLike(std::span<Vec3> normals, std::span<double> signedLengths,
   for (std::size_t i = 0; i < normals.size(); ++i)
     if (isUsableNormal(normals[i]) && isUsableNormal(reference[i]) && normals[i].dot(reference[i]) < 0) {
       normals[i] = -normals[i];
-      signedLengths[i] = -signedLengths[i];
+      if (!signedLengths.empty()) signedLengths[i] = -signedLengths[i];
       ++flipped;
     }
   return flipped;

@@ -50,7 +50,8 @@ Orientation orientTowardViewpoint(Positions points, std::span<const Vec3> normal
 // Negates each normal, and the signed length measured along it, where it
 // disagrees with its point's reference normal (both usable): how a filter
 // whose normals have no sign keeps a file's outward normals outward. Returns
-// the count negated. std::invalid_argument when the sizes disagree.
+// the count negated. `signedLengths` may be empty. std::invalid_argument
+// when the sizes disagree.
 std::size_t orientLike(std::span<Vec3> normals, std::span<double> signedLengths, std::span<const Vec3> reference);
 
 }  // namespace pcflow
