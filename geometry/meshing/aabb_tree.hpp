@@ -1,10 +1,12 @@
 // A bounding-volume hierarchy of axis-aligned boxes over primitives
 // (triangles, segments) for nearest-primitive queries: what
 // TriangleMeshDistance searches the triangles with, and mesh sampling the
-// sharp edges.
+// sharp edges; and for the primitives near a box: what checkMesh finds the
+// candidate pairs of self-intersecting triangles with.
 //
 //   const AabbTree tree(bounds);  // one {lower, upper, centroid} per primitive
 //   const auto nearest = tree.nearest(p, [&](Index i) { return squaredDistanceTo(i, p); });
+//   tree.forEachOverlapCandidate(lower, upper, [&](Index i) { ... });
 //
 // Built by median split of the centroids along their longest axis, 4
 // primitives a leaf; searched nearest box first and pruned by the best
@@ -40,6 +42,13 @@ class AabbTree {
   // prune the boxes). p must be finite.
   template <class SquaredDistance>
   Nearest nearest(const Vec3& p, SquaredDistance&& squaredDistance) const;
+
+  // visit(i) once for each primitive i of every leaf whose box meets the
+  // closed box [lower, upper]: every primitive whose box meets it, and some
+  // whose box does not (the tree keeps the leaves' boxes only; the caller
+  // tests its own). In no particular order.
+  template <class Visit>
+  void forEachOverlapCandidate(const Vec3& lower, const Vec3& upper, Visit&& visit) const;
 
   std::size_t size() const { return order_.size(); }
 
@@ -89,6 +98,24 @@ AabbTree::Nearest AabbTree::nearest(const Vec3& p, SquaredDistance&& squaredDist
     }
   }
   return best;
+}
+
+template <class Visit>
+void AabbTree::forEachOverlapCandidate(const Vec3& lower, const Vec3& upper, Visit&& visit) const {
+  if (nodes_.empty()) return;
+  Index stack[128];  // as in nearest()
+  int depth = 0;
+  stack[depth++] = 0;
+  while (depth > 0) {
+    const Node& node = nodes_[stack[--depth]];
+    if ((node.lower.array() > upper.array()).any() || (lower.array() > node.upper.array()).any()) continue;
+    if (node.count > 0) {
+      for (Index i = node.first; i < node.first + node.count; ++i) visit(order_[i]);
+      continue;
+    }
+    stack[depth++] = node.first;
+    stack[depth++] = node.first + 1;
+  }
 }
 
 }  // namespace pcflow
