@@ -387,7 +387,7 @@ TEST_CASE("an empty mesh: nothing to count", "[mesh_checks]") {
   CHECK(pcflow::boundaryLoops(vertices, Triangles{}).empty());
 }
 
-TEST_CASE("a 1000 x 1000 grid, 2M triangles: a clean disk", "[mesh_checks]") {
+TEST_CASE("a 1000 x 1000 grid (2M triangles) is a clean disk", "[mesh_checks]") {
   const int n = 1000;
   const auto grid = gridMesh(n);
   const MeshChecks checks = checkMesh(grid.vertices, grid.triangles);
