@@ -678,6 +678,23 @@ void Loader::checkColumns(Pipeline& pipeline) {
       auto found = producer->outputColumns.find(wire.port);
       return found == producer->outputColumns.end() ? std::nullopt : found->second;
     };
+    auto unorientedOf = [&](const Wire& wire) -> std::vector<std::string> {
+      const PipelineNode* producer = pipeline.find(wire.node);
+      auto found = producer->unorientedColumns.find(wire.port);
+      return found == producer->unorientedColumns.end() ? std::vector<std::string>{} : found->second;
+    };
+    for (const auto& input : spec.inputs()) {
+      if (node.inputs.count(input.name))
+        for (const auto& wire : node.inputs.at(input.name))
+          for (const auto& column : unorientedOf(wire))
+            if (std::find(input.options.needsOriented.begin(), input.options.needsOriented.end(), column) !=
+                input.options.needsOriented.end())
+              error(wire.where,
+                    "input '" + input.name + "' of node '" + node.id + "' (" + spec.type() + ") needs an oriented '" +
+                        column + "', but the '" + column + "' of '" + wire.node + "." + wire.port +
+                        "' has no consistent sign",
+                    "orient it first: an OrientNormals node between them");
+    }
     for (const auto& input : spec.inputs()) {
       std::vector<std::string> needs = input.options.needs;
       if (input.options.needsFor)
@@ -703,10 +720,26 @@ void Loader::checkColumns(Pipeline& pipeline) {
     for (const auto& output : spec.outputs()) {
       if (!output.carriesColumns()) continue;
       std::optional<std::vector<std::string>> columns = std::vector<std::string>{};
+      std::vector<std::string> unoriented;
       if (const PortSpec* passed = spec.passedInput(output)) {
         auto wires = node.inputs.find(passed->name);
-        if (wires != node.inputs.end() && !wires->second.empty()) columns = columnsOf(wires->second.front());
+        if (wires != node.inputs.end() && !wires->second.empty()) {
+          columns = columnsOf(wires->second.front());
+          unoriented = unorientedOf(wires->second.front());
+        }
       }
+      // what this output adds is oriented unless it says otherwise
+      const std::vector<std::string> passedUnoriented = unoriented;
+      std::erase_if(unoriented, [&](const std::string& c) {
+        return std::find(output.options.adds.begin(), output.options.adds.end(), c) != output.options.adds.end();
+      });
+      for (const auto& column : output.options.unoriented) {
+        const bool inputHasIt = columns && std::find(columns->begin(), columns->end(), column) != columns->end();
+        const bool inputSigned = inputHasIt && std::find(passedUnoriented.begin(), passedUnoriented.end(), column) ==
+                                                   passedUnoriented.end();
+        if (!(output.options.signsFromInput && inputSigned)) unoriented.push_back(column);
+      }
+      node.unorientedColumns[output.name] = std::move(unoriented);
       if (const ColumnProbe* probe = spec.columnProbe(output.name)) {
         try {
           columns = (*probe)(node.params, columns);

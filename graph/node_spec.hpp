@@ -33,6 +33,14 @@ struct PortOptions {
   // The input whose columns flow through to this output. Empty: the input of
   // the same name, when there is one of the output's type.
   std::string passes{};
+  // Inputs: vector columns that must have consistent signs (BallPivot's
+  // `normal`), checked at load time where the loader knows who made them.
+  std::vector<std::string> needsOriented{};
+  // Outputs: columns of `adds` whose signs mean nothing (PCAFrame's
+  // `normal`); with signsFromInput, only when the passed input does not
+  // carry the column with its signs (a node that takes the input's signs).
+  std::vector<std::string> unoriented{};
+  bool signsFromInput = false;
   bool optional = false;  // an input that may stay unwired
   bool multiple = false;  // an input that takes a list of wires
   std::string doc{};

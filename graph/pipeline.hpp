@@ -33,6 +33,9 @@ struct PipelineNode {
   std::vector<std::pair<std::string, std::string>> writtenParams;
   // Columns each PointCloud output will carry, when known before running.
   std::map<std::string, std::optional<std::vector<std::string>>, std::less<>> outputColumns;
+  // Per output: the columns known to be without consistent signs
+  // (PortOptions::unoriented), followed along the wires like outputColumns.
+  std::map<std::string, std::vector<std::string>, std::less<>> unorientedColumns;
 
   const NodeSpec& spec() const { return type->spec; }
 };

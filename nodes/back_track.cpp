@@ -18,11 +18,13 @@ static NodeSpec backTrackSpec() {
       .version(1)
       .input("mesh", typeOf<Mesh>(),
              {.needs = {"normal"},
+              .needsOriented = {"normal"},
               .doc = "built on the smoothed points (BallPivot of MCMStep's points): its vertices' `origin` name the "
                      "raw points, its `normal` is oriented"})
       .input("trajectory", typeOf<Trajectory>(), {.doc = "MCMStep's: every step's positions"})
       .output("mesh", typeOf<Mesh>(),
-              {.doc = "the same triangles and columns, each vertex at its point's position at `to_step`, `normal` "
+              {.adds = {"normal"},
+               .doc = "the same triangles and columns, each vertex at its point's position at `to_step`, `normal` "
                       "recomputed there"})
       .param(Param::integer("to_step").def(0).min(0).max(1000).doc(
           "the step to return to: 0 the raw points, the trajectory's last step changes nothing"))

@@ -21,6 +21,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addMlsProject(registry);
   nodes::addMcmStep(registry);
   nodes::addBackTrack(registry);
+  nodes::addBallPivot(registry);
   nodes::addCompare(registry);
   nodes::addSurfaceDistance(registry);
   nodes::addWritePoints(registry);

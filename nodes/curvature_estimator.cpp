@@ -43,6 +43,8 @@ static NodeSpec curvatureEstimatorSpec() {
                         "curvature_status"},
                .status = {{.column = "curvature_status",
                            .of = {"kmin", "kmax", "mean_curvature", "gauss_curvature", "dmin", "dmax", "normal"}}},
+               .unoriented = {"normal"},
+               .signsFromInput = true,
                .doc = "NaN where a method does not estimate a quantity or the fit is undefined; status 0 stable / "
                       "1 unstable / 2 undefined"})
       .param(Param::choice("method", methodChoices()).def("Jet").doc(

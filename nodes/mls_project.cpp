@@ -26,6 +26,8 @@ static NodeSpec mlsProjectSpec() {
       .output("points", typeOf<PointCloud>(),
               {.adds = {"origin", "displacement", "normal", "mls_status"},
                .status = {{.column = "mls_status", .of = {"displacement", "normal"}}},
+               .unoriented = {"normal"},
+               .signsFromInput = true,
                .doc = "the projected points; `origin` the input row (or the input's own `origin`), `displacement` the "
                       "signed length of the move, positive along `normal`, `normal` the fitted polynomial's unit "
                       "normal (zero where undefined); status 0 stable / 1 unstable / 2 undefined"})

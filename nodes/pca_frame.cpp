@@ -21,6 +21,7 @@ static NodeSpec pcaFrameSpec() {
       .output("points", typeOf<PointCloud>(),
               {.adds = {"normal", "surface_variation", "frame_status"},
                .status = {{.column = "frame_status", .of = {"normal", "surface_variation"}}},
+               .unoriented = {"normal"},
                .doc = "unoriented unit normal (zero where undefined), λ0/(λ0+λ1+λ2), status 0 stable / 1 unstable / 2 undefined"})
       .output("frames", typeOf<Frames>(), {.doc = "centroid, normal, tangents and eigenvalues per point"})
       .param(Param::choice("kernel", kernelChoices()).def("constant").doc("weight of a neighbor at distance d: Ω(d / radius)"))

@@ -28,6 +28,8 @@ static NodeSpec robustDenoiseSpec() {
       .output("points", typeOf<PointCloud>(),
               {.adds = {"origin", "displacement", "normal", "normal_status"},
                .status = {{.column = "normal_status", .of = {"normal"}}},
+               .unoriented = {"normal"},
+               .signsFromInput = true,
                .doc = "the moved points; `origin`: the input's `origin` if it has one, else each point's index; "
                       "`displacement`: the total move's length, signed by `normal` (t after one pass); `normal`: "
                       "with the signs of the input's `normal` when it has one (else unoriented), zero where "

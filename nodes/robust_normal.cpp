@@ -23,6 +23,7 @@ static NodeSpec robustNormalSpec() {
       .output("points", typeOf<PointCloud>(),
               {.adds = {"normal", "normal_status"},
                .status = {{.column = "normal_status", .of = {"normal"}}},
+               .unoriented = {"normal"},
                .doc = "unoriented unit normal (zero where undefined), status 0 stable / 1 unstable / 2 undefined"})
       .param(Param::length("sigma_g").def("1 spacing").above(0).doc(
           "σ_g of the Gaussian error norm: neighbors a few σ_g off the plane count as outliers (the paper: the "
