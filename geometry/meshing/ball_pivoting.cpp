@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pcflow/geometry/meshing/mesh_checks.hpp"
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/neighborhoods/neighbor_lists.hpp"
 #include "pcflow/geometry/normals/orientation.hpp"
@@ -74,6 +75,25 @@ class Pivoter {
       }
     }
     mesh.trianglesPerRadius.push_back(triangles_.size() - before);
+  }
+
+  // A boundary loop of three edges is a triangle the balls missed (its
+  // circumradius just above one radius, a neighbor inside the next ball):
+  // it is closed where the triangle agrees with the normals and keeps the
+  // mesh manifold. Returns how many were closed.
+  std::size_t closeTriangularLoops(BallPivotMesh& mesh) {
+    std::size_t closed = 0;
+    for (const BoundaryLoop& loop : boundaryLoops(points_, triangles_)) {
+      if (!loop.closed || loop.vertices.size() != 3) continue;
+      // the loop runs the way its triangles traverse the edges: the missing one runs against it
+      const Index a = loop.vertices[0], b = loop.vertices[2], c = loop.vertices[1];
+      if (!agreesWithNormals(a, b, c) || !canAdd(a, b, c)) continue;
+      addTriangle(a, b, c, Vec3::Zero());  // no ball pivots from it: the front is dropped below
+      ++closed;
+    }
+    front_.clear();
+    if (!mesh.trianglesPerRadius.empty()) mesh.trianglesPerRadius.back() += closed;
+    return closed;
   }
 
   // Points that can still take a triangle: unused, or on the boundary.
@@ -335,6 +355,7 @@ BallPivotMesh ballPivot(Positions points, std::span<const Vec3> normals, const B
     const NeighborLists balls = searchBalls(tree, order, 2 * rho, pivoter.activePoints(), progress);
     pivoter.run(rho, balls, mesh);
   }
+  mesh.closedLoops = pivoter.closeTriangularLoops(mesh);
   mesh.usedPoints = pivoter.usedPoints();
   if (progress) progress(points.size() - mesh.usedPoints);
   mesh.triangles = pivoter.takeTriangles();

@@ -4,6 +4,11 @@
 // makes a triangle (a seed); the ball then pivots around each edge of the
 // front until it touches a fourth point, which makes the next triangle.
 // Where no ball pivots, the edge stays a boundary: holes are kept, not filled.
+// One exception, at the end: a boundary loop of three edges is a triangle
+// the balls just missed (nearly cocircular points, whose circumradius is
+// just above one radius while a neighbor sits inside the next ball), and it
+// is closed when the triangle agrees with the normals and keeps the mesh
+// manifold (BallPivotMesh::closedLoops counts them).
 //
 //   BallPivotMesh mesh = ballPivot(points, normals, {.radii = {0.01, 0.02}});
 //
@@ -39,6 +44,7 @@ struct BallPivotMesh {
   std::vector<std::size_t> trianglesPerRadius;  // how many each radius made
   std::size_t seeds = 0;                        // regions started from a seed triangle
   std::size_t usedPoints = 0;                   // points that are a corner of some triangle
+  std::size_t closedLoops = 0;                  // three-edge boundary loops closed at the end
 };
 
 // `normals`: one per point, oriented (the side the surface faces); a zero or
