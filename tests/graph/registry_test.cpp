@@ -45,12 +45,12 @@ class HostType final : public TypeInfo {
 
 TEST_CASE("Registry: knows the built-in value types and no node types at first", "[graph]") {
   const Registry registry;
-  for (const char* name : {"PointCloud", "Neighbors", "Frames", "Mesh", "Table"}) {
+  for (const char* name : {"PointCloud", "Neighbors", "Frames", "Mesh", "Table", "Trajectory"}) {
     INFO(name);
     REQUIRE(registry.findValueType(name) != nullptr);
     CHECK(registry.findValueType(name)->name() == name);
   }
-  CHECK(registry.findValueType("Trajectory") == nullptr);
+  CHECK(registry.findValueType("Voxels") == nullptr);
   CHECK(registry.typeNames().empty());
   CHECK(registry.find("KNN") == nullptr);
   // the registry holds the one TypeInfo of each type
@@ -151,10 +151,10 @@ TEST_CASE("NodeSpec: lookups, sinks, determinism and pass-through inputs", "[gra
 }
 
 TEST_CASE("Registry: a host's value types arrive with its nodes and must not clash", "[graph]") {
-  static const HostType host("Trajectory");
+  static const HostType host("Voxels");
   Registry registry;
-  registry.add(NodeSpec("Track", "x").input("points", typeOf<PointCloud>()).output("trajectory", host), noRun);
-  CHECK(registry.findValueType("Trajectory") == &host);
+  registry.add(NodeSpec("Voxelize", "x").input("points", typeOf<PointCloud>()).output("voxels", host), noRun);
+  CHECK(registry.findValueType("Voxels") == &host);
   // the same instance again is fine; another definition of the name is not
   CHECK_NOTHROW(registry.addValueType(host));
   static const HostType impostor("PointCloud");

@@ -88,7 +88,7 @@ nodes:
   CHECK(result.record("smooth").warnings.empty());
 }
 
-TEST_CASE("MCMStep removes isolated points with a warning; too small a radius names the spacing",
+TEST_CASE("MCMStep removes isolated points with a warning, and too small a radius names the spacing",
           "[nodes][mcm][bad_input]") {
   std::vector<Vec3> points;
   for (std::size_t i = 0; i < 3000; ++i) {

@@ -60,11 +60,19 @@ void checkShipped(const std::string& stem, const std::string& scan = "", const s
 TEST_CASE("every shipped pipeline has a snapshot test below", "[pipelines]") {
   std::vector<std::string> stems;
   for (const auto& file : shippedPipelines()) stems.push_back(file.stem().string());
-  CHECK(stems == std::vector<std::string>{"bunny-curvature", "bunny-normals", "curvature-benchmark", "demo", "denoise",
-                                          "normals", "orient-scale-space"});
+  CHECK(stems == std::vector<std::string>{"ball-pivot", "bunny-curvature", "bunny-normals", "curvature-benchmark",
+                                          "demo", "denoise", "normals", "orient-scale-space", "scale-space-mesh"});
 }
 
 TEST_CASE("pipeline demo matches its snapshots", "[pipelines]") { checkShipped("demo"); }
+
+TEST_CASE("pipeline ball-pivot matches its snapshots", "[pipelines]") { checkShipped("ball-pivot"); }
+
+TEST_CASE("pipeline scale-space-mesh matches its snapshots", "[pipelines]") { checkShipped("scale-space-mesh"); }
+
+TEST_CASE("pipeline scale-space-mesh matches its snapshots on bun000", "[pipelines]") {
+  checkShipped("scale-space-mesh", "bun000.ply", "scale-space-mesh-variants/bun000");
+}
 
 TEST_CASE("pipeline bunny-normals matches its snapshots", "[pipelines]") { checkShipped("bunny-normals"); }
 
