@@ -64,7 +64,7 @@ static void runBackTrack(NodeContext& context) {
     vertices[v] = target[rowOf[raw]];
   }
   const std::span<const Vec3> coarse = mesh.findVertexColumn("normal")->vec3();
-  TransportedNormals normals = transportNormals(vertices, trajectory.radius, coarse, context.progress(2 * vertices.size()));
+  TransportedNormals normals = transportNormals(vertices, trajectory.radius, coarse, context.progress(vertices.size()));
   if (normals.kept)
     context.warn(std::to_string(normals.kept) + " of " + std::to_string(vertices.size()) +
                  " vertices have no plane in their ball at step " + std::to_string(step) + ": they keep their coarse normal");

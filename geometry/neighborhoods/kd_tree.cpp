@@ -224,13 +224,13 @@ struct KdTree::Impl {
   }
 
   // Every point within maxSqDist, sorted by (distance, index).
-  void ball(const Vec3& query, double maxSqDist, Index excluded,
-            std::vector<std::pair<double, Index>>& found) const {
+  void ball(const Vec3& query, double maxSqDist, Index excluded, std::vector<std::pair<double, Index>>& found,
+            bool sorted = true) const {
     found.clear();
     if (points.empty()) return;
     BallSet set(found, leafOrder.data(), maxSqDist, excluded);
     tree->findNeighbors(set, query.data(), nanoflann::SearchParams());
-    std::sort(found.begin(), found.end());
+    if (sorted) std::sort(found.begin(), found.end());
   }
 };
 
@@ -283,7 +283,7 @@ void KdTree::radius(const Vec3& query, double radius, std::vector<Index>& outIdx
     outSqDist.resize(found);
     return;
   }
-  std::vector<std::pair<double, Index>> found;
+  thread_local std::vector<std::pair<double, Index>> found;
   impl_->ball(query, sqRadius, excluded, found);
   outIdx.resize(found.size());
   outSqDist.resize(found.size());
@@ -291,6 +291,14 @@ void KdTree::radius(const Vec3& query, double radius, std::vector<Index>& outIdx
     outSqDist[j] = found[j].first;
     outIdx[j] = found[j].second;
   }
+}
+
+void KdTree::radiusUnordered(const Vec3& query, double radius, std::vector<Index>& outIdx) const {
+  checkRadius(radius);
+  thread_local std::vector<std::pair<double, Index>> found;
+  impl_->ball(query, radius * radius, noIndex, found, false);
+  outIdx.resize(found.size());
+  for (std::size_t j = 0; j < found.size(); ++j) outIdx[j] = found[j].second;
 }
 
 // k neighbors besides the point need k + 1 points (in both includeSelf

@@ -102,6 +102,10 @@ class KdTree {
   void radius(const Vec3& query, double radius, std::vector<Index>& outIdx,
               std::vector<double>& outSqDist, std::size_t maxNeighbors = 0,
               Index excluded = noIndex) const;
+  // The same points (no cap), in the order the tree visits them: not by
+  // distance, but the same for the same tree at any thread count. For sums
+  // over a ball (a plane fit), which need a fixed order and no sort.
+  void radiusUnordered(const Vec3& query, double radius, std::vector<Index>& outIdx) const;
 
  private:
   struct Impl;

@@ -19,7 +19,7 @@ struct TransportedNormals {
 // `points`: the positions at the target scale; `reference`: each point's
 // oriented normal at the other scale. std::invalid_argument for sizes that
 // disagree or a radius that is not positive and finite. Parallel,
-// deterministic; progress counts points (2 n: the balls, then the fits).
+// deterministic; progress counts points (n).
 TransportedNormals transportNormals(Positions points, double radius, std::span<const Vec3> reference,
                                     const ProgressFn& progress = {});
 

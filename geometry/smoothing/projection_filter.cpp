@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "pcflow/geometry/fits/plane_fit.hpp"
+#include "pcflow/geometry/fits/ball_plane_fits.hpp"
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/parallel.hpp"
 
@@ -13,22 +13,10 @@ namespace pcflow {
 // regression plane.
 static std::vector<Vec3> projectOnce(const std::vector<Vec3>& current, const ProjectionFilterOptions& options,
                                      const ProgressFn& progress) {
-  // Each ball is searched, fitted and dropped: no step holds all the balls
-  // at once (at 128 neighbors that would be 1.5 kB a point).
   const KdTree tree(current, KdTree::defaultLeafSize, progress);
-  const std::span<const Index> order = tree.leafOrder();
-  const bool weighted = !options.weights.empty();
-  std::vector<Vec3> next(current.size());
-  parallelFor(current.size(), [&](std::size_t slot) {
-    const Index i = order[slot];
-    thread_local std::vector<Index> ball;
-    thread_local std::vector<double> sqDistances;
-    tree.radius(current[i], options.radius, ball, sqDistances, options.maxNeighbors);
-    PlaneFit fit;
-    fit.init(current[i]);
-    for (Index j : ball) fit.add(current[j], weighted ? options.weights[j] : 1.0);
-    next[i] = current[i];
-    if (fit.finalize() == FitStatus::undefined) return;
+  std::vector<Vec3> next(current);
+  forEachBallPlane(tree, options.radius, options.maxNeighbors, options.weights, [&](Index i, const PlaneFit& fit) {
+    if (fit.status() == FitStatus::undefined) return;
     // Digne Thm 2: the projection onto the regression plane, p - ((p - O) . v) v
     next[i] -= (current[i] - fit.centroid()).dot(fit.normal()) * fit.normal();
   }, progress);
@@ -65,7 +53,8 @@ std::vector<std::size_t> ballSizes(Positions points, double radius, std::size_t 
     const Index i = order[slot];
     thread_local std::vector<Index> ball;
     thread_local std::vector<double> sqDistances;
-    tree.radius(points[i], radius, ball, sqDistances, maxNeighbors);
+    if (maxNeighbors) tree.radius(points[i], radius, ball, sqDistances, maxNeighbors);
+    else tree.radiusUnordered(points[i], radius, ball);
     sizes[i] = ball.size();
   }, progress);
   return sizes;
