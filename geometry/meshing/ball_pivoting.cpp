@@ -205,8 +205,13 @@ class Pivoter {
 
   // §4.2: the ball on edge a -> b (triangle a, b, opposite; centre c) turns
   // around the edge, away from that triangle, until it touches a point k;
-  // the new triangle is (b, a, k). Returns whether it was added.
-  bool pivot(const FrontEdge& edge) {
+  // the new triangle would be (b, a, k). A function of the points alone, not
+  // of the mesh, so a batch of front edges pivots in parallel.
+  struct Pivot {
+    Index point = KdTree::noIndex;  // none: the ball touches nothing it may keep
+    Vec3 centre = Vec3::Zero();
+  };
+  Pivot pivot(const FrontEdge& edge) const {
     const Vec3& pa = points_[edge.a];
     const Vec3& pb = points_[edge.b];
     const Vec3 mid = 0.5 * (pa + pb);
@@ -214,8 +219,7 @@ class Pivoter {
     const Vec3 start = edge.centre - mid;
     const double reach = start.norm() + rho_;
     double bestAngle = std::numeric_limits<double>::infinity();
-    Index best = KdTree::noIndex;
-    Vec3 bestCentre = Vec3::Zero();
+    Pivot best;
     for (Index k : balls_->of(edge.a)) {
       if (k == edge.a || k == edge.b || k == edge.opposite) continue;
       const Vec3& pk = points_[k];
@@ -228,25 +232,40 @@ class Pivoter {
       const Vec3 to = *centre - mid;
       double angle = std::atan2(axis.dot(start.cross(to)), start.dot(to));
       if (angle <= 0) angle += kTwoPi;
-      if (angle < bestAngle || (angle == bestAngle && k < best)) {
+      if (angle < bestAngle || (angle == bestAngle && k < best.point)) {
         bestAngle = angle;
-        best = k;
-        bestCentre = *centre;
+        best = {k, *centre};
       }
     }
-    if (best == KdTree::noIndex || !usable(best)) return false;
-    if (!agreesWithNormals(edge.b, edge.a, best) || !canAdd(edge.b, edge.a, best)) return false;
-    if (!ballIsEmpty(bestCentre, edge.a, edge.a, edge.b, best)) return false;
-    addTriangle(edge.b, edge.a, best, bestCentre);
-    return true;
+    if (best.point == KdTree::noIndex || !usable(best.point) || !agreesWithNormals(edge.b, edge.a, best.point) ||
+        !ballIsEmpty(best.centre, edge.a, edge.a, edge.b, best.point))
+      return {};
+    return best;
   }
 
+  // The front, first in first out. Pivots are computed for a batch of front
+  // edges at a time, in parallel, then applied one by one in queue order,
+  // which is the order a sequential front would take: the same mesh at any
+  // thread count. An edge closed by an earlier one of its batch is skipped,
+  // its pivot wasted.
   void expand() {
+    std::vector<FrontEdge> batch;
+    std::vector<Pivot> pivots;
     while (!front_.empty()) {
-      const FrontEdge edge = front_.front();
-      front_.pop_front();
-      if (faceCount(edge.a, edge.b) != 1) continue;  // closed since it was queued
-      pivot(edge);
+      batch.clear();
+      while (!front_.empty() && batch.size() < kBatch) {
+        if (faceCount(front_.front().a, front_.front().b) == 1) batch.push_back(front_.front());
+        front_.pop_front();
+      }
+      pivots.resize(batch.size());
+      parallelFor(batch.size(), [&](std::size_t e) { pivots[e] = pivot(batch[e]); }, {}, 64);
+      for (std::size_t e = 0; e < batch.size(); ++e) {
+        const FrontEdge& edge = batch[e];
+        if (faceCount(edge.a, edge.b) != 1) continue;  // closed since it was queued
+        const Pivot& found = pivots[e];
+        if (found.point != KdTree::noIndex && canAdd(edge.b, edge.a, found.point))
+          addTriangle(edge.b, edge.a, found.point, found.centre);
+      }
     }
   }
 
@@ -262,6 +281,7 @@ class Pivoter {
   }
 
   static constexpr std::size_t kSeedNeighbors = 24;
+  static constexpr std::size_t kBatch = 2048;  // front edges pivoted at once
 
   Positions points_;
   std::span<const Vec3> normals_;
