@@ -126,6 +126,20 @@ Mesh Mesh::fromArrays(const std::vector<Vec3>& vertices, const std::vector<std::
   return Mesh(std::move(mesh), std::move(vertexColumns), std::move(options.faceColumns));
 }
 
+Mesh Mesh::withVertexPositions(std::span<const Vec3> positions) const {
+  if (positions.size() != vertexCount())
+    throw std::invalid_argument("new mesh positions have " + std::to_string(positions.size()) + " rows; the mesh has " +
+                                std::to_string(vertexCount()) + " vertices");
+  auto moved = std::make_shared<TriMesh>(*mesh_);
+  for (auto vertex : moved->vertices()) {
+    const Vec3& p = positions[static_cast<std::size_t>(vertex.idx())];
+    moved->set_point(vertex, TriMesh::Point(p.x(), p.y(), p.z()));
+  }
+  Mesh result = *this;
+  result.mesh_ = std::move(moved);
+  return result;
+}
+
 std::vector<Vec3> Mesh::vertices() const {
   std::vector<Vec3> result;
   result.reserve(mesh_->n_vertices());

@@ -77,6 +77,9 @@ class Mesh {
   // or replaced; std::invalid_argument unless it has vertexCount() (or
   // faceCount()) rows, and for an `origin` that is not one i32 >= 0 a row.
   Mesh withVertexColumn(Column column) const;
+  // The same connectivity and columns on new vertex positions (one per
+  // vertex, in order); std::invalid_argument for another count.
+  Mesh withVertexPositions(std::span<const Vec3> positions) const;
   Mesh withFaceColumn(Column column) const;
 
  private:

@@ -69,11 +69,7 @@ static void runBackTrack(NodeContext& context) {
     context.warn(std::to_string(normals.kept) + " of " + std::to_string(vertices.size()) +
                  " vertices have no plane in their ball at step " + std::to_string(step) + ": they keep their coarse normal");
 
-  MeshBuildOptions build{.faceColumns = mesh.faceColumns()};
-  for (const Column& column : mesh.vertexColumns())
-    if (column.name() != "normal") build.vertexColumns.push_back(column);
-  build.vertexColumns.push_back(Column::vectors("normal", std::move(normals.normal)));
-  context.set("mesh", Mesh::fromArrays(vertices, mesh.triangles(), std::move(build)));
+  context.set("mesh", mesh.withVertexPositions(vertices).withVertexColumn(Column::vectors("normal", std::move(normals.normal))));
 }
 
 void addBackTrack(Registry& registry) { registry.add(backTrackSpec(), runBackTrack); }
