@@ -405,3 +405,20 @@ TEST_CASE("PointCloud: the positions digest is the same when asked from many thr
   for (auto& thread : threads) thread.join();
   for (const Digest& digest : seen) CHECK(digest == PointCloud(std::vector<Vec3>(100'000, Vec3(1, 2, 3))).positionsDigest());
 }
+
+TEST_CASE("PointCloud: selectRows picks rows of the positions and of every column, types kept", "[graph]") {
+  const PointCloud cloud = PointCloud(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}})
+                               .with(Column::scalars("h", {0.5, 1.5, 2.5, 3.5}))
+                               .with(Column::typed("label", 1, std::vector<std::uint8_t>{7, 8, 9, 10}))
+                               .with(Column::vectors("normal", {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitX()}));
+  const std::vector<Index> rows{3, 1};
+  const PointCloud picked = cloud.selectRows(rows);
+  REQUIRE(picked.size() == 2);
+  CHECK(picked.positions()[0] == Vec3(3, 0, 0));
+  CHECK(picked.positions()[1] == Vec3(1, 0, 0));
+  CHECK(picked.scalars("h")[0] == 3.5);
+  CHECK(picked.column("label").type() == ColumnType::u8);
+  CHECK(picked.column("label").at(1) == 8);
+  CHECK(picked.vectors("normal")[0] == -Vec3::UnitX());
+  CHECK(picked.columnNames() == cloud.columnNames());
+}

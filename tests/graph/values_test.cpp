@@ -15,6 +15,7 @@
 #include "pcflow/graph/frames.hpp"
 #include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/neighbors.hpp"
+#include "pcflow/graph/trajectory.hpp"
 #include "pcflow/graph/value.hpp"
 
 using namespace pcflow;
@@ -585,4 +586,70 @@ TEST_CASE("Mesh compare: opposite vertex normals and missing columns differ", "[
   const CompareReport missing = compareValues(up, quadCut(true), {});
   REQUIRE(missing.differences.size() == 1);
   CHECK(missing.differences[0] == "vertex columns: expected [normal], got []");
+}
+
+namespace {
+
+Trajectory smallTrajectory() {
+  Trajectory trajectory;
+  trajectory.radius = 0.25;
+  trajectory.origin = {0, 2, 5};
+  trajectory.steps.push_back(std::make_shared<const std::vector<Vec3>>(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  trajectory.steps.push_back(
+      std::make_shared<const std::vector<Vec3>>(std::vector<Vec3>{{0, 0, 0.1}, {1, 0, 0.1}, {0, 1, 0.1}}));
+  return trajectory;
+}
+
+}  // namespace
+
+TEST_CASE("Trajectory: serialize then deserialize gives an equal trajectory and digest", "[graph]") {
+  const Trajectory trajectory = smallTrajectory();
+  const Trajectory back = readBack<Trajectory>(bytesOf(trajectory));
+  CHECK(back.origin == trajectory.origin);
+  CHECK(back.radius == trajectory.radius);
+  REQUIRE(back.stepCount() == 2);
+  CHECK(*back.steps[1] == *trajectory.steps[1]);
+  CHECK(digestValue(back) == digestValue(trajectory));
+  CHECK(compareValues(trajectory, back, {}).equal);
+  checkTruncationsThrow(trajectory);
+  CHECK(summarizeValue(trajectory) == nlohmann::json{{"points", 3}, {"steps", 2}, {"radius", 0.25}});
+}
+
+TEST_CASE("Trajectory: the digest and the compare see every step, origin and the radius", "[graph]") {
+  const Trajectory trajectory = smallTrajectory();
+  Trajectory moved = smallTrajectory();
+  moved.steps[0] = std::make_shared<const std::vector<Vec3>>(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0.5}});
+  Trajectory relabelled = smallTrajectory();
+  relabelled.origin[2] = 4;
+  Trajectory wider = smallTrajectory();
+  wider.radius = 0.5;
+  for (const Trajectory* other : {&moved, &relabelled, &wider}) {
+    CHECK(digestValue(*other) != digestValue(trajectory));
+    CHECK_FALSE(compareValues(trajectory, *other, {}).equal);
+  }
+  Trajectory shorter = smallTrajectory();
+  shorter.steps.pop_back();
+  CHECK_THAT(compareValues(trajectory, shorter, {}).differences.at(0), Catch::Contains("1 steps"));
+}
+
+TEST_CASE("Mesh: NonManifold::drop leaves out the faces OpenMesh refuses, and counts them", "[graph]") {
+  std::size_t dropped = 0;
+  const Mesh mesh = Mesh::fromArrays(kTetrahedron, {{0, 1, 2}, {1, 0, 3}, {0, 1, 3}},
+                                     {.nonManifold = NonManifoldFaces::drop}, &dropped);
+  CHECK(dropped == 1);
+  CHECK(mesh.faceCount() == 2);
+  CHECK(mesh.vertexCount() == 4);
+}
+
+TEST_CASE("Mesh: withVertexPositions keeps the connectivity and the columns", "[graph]") {
+  const Mesh mesh = Mesh::fromArrays(kTetrahedron, {{0, 1, 2}, {0, 2, 3}},
+                                     {.vertexColumns = {Column::scalars("quality", {1, 2, 3, 4})}});
+  std::vector<Vec3> shifted = mesh.vertices();
+  for (Vec3& p : shifted) p += Vec3(10, 0, 0);
+  const Mesh moved = mesh.withVertexPositions(shifted);
+  CHECK(moved.vertices() == shifted);
+  CHECK(moved.triangles() == mesh.triangles());
+  CHECK(moved.findVertexColumn("quality"));
+  CHECK(mesh.vertices()[0].x() < 5);  // the original is untouched
+  CHECK_THROWS_AS(mesh.withVertexPositions(std::vector<Vec3>(3)), std::invalid_argument);
 }
