@@ -1,0 +1,7 @@
+# pcflow's side of the scale-space meshing benchmark (README.md here): the
+# data and scoring tool. pcflow itself runs through `pcflow run` on the
+# pipelines; the peers (CGAL, Open3D) are in peers/, a separate project, so
+# the core build never needs them.
+add_executable(mesh_score mesh_score.cpp)
+target_link_libraries(mesh_score PRIVATE pcflow)
+target_compile_options(mesh_score PRIVATE ${PCFLOW_WARNINGS})
