@@ -129,9 +129,9 @@ def speed(sets):
         return []
     variants = present(sets, names)
     threads = {r["run"]["threads"] for s in names for r in sets[s].values() if ok(r)}
-    load = ", ".join(next(iter(sets[s].values()))["load"].split()[0] for s in names)
-    out = [f"**Speed: seconds (peak RSS MiB), {'/'.join(map(str, sorted(threads)))} threads, load average at "
-           f"the start of each input {load}**", "",
+    loads = [float(r["load"].split()[0]) for s in names for r in sets[s].values() if "load" in r]
+    out = [f"**Speed: seconds (peak RSS MiB), {'/'.join(map(str, sorted(threads)))} threads, 1-minute load "
+           f"average at the start of the runs {min(loads):.1f}–{max(loads):.1f}**", "",
            "Seconds exclude reading and writing files; \"+ normals\" is Open3D's normal estimation and MST "
            "orientation; pcflow's seconds are its nodes' without the file nodes.", "",
            row(["method"] + headers), "|---" * (len(headers) + 1) + "|"]

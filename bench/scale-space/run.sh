@@ -118,7 +118,10 @@ make_input() {
 mkdir -p "$data" "$work"
 [[ "${APPEND:-0}" == 1 ]] || : >"$results"
 uptime_now() { uptime | sed 's/.*load average: //; s/,//g'; }
-pinned() { OMP_NUM_THREADS="$t" timeout "$time_limit" taskset -c "0-$((t - 1))" "$@"; }
+# OMP_WAIT_POLICY=passive: OpenMP's spinning workers (Open3D's) lose their
+# time slices on a shared machine; on the 60k sphere at load 4-5 on 2 cores,
+# Open3D's Poisson took 44-48 s spinning, 7.4 s passive.
+pinned() { OMP_NUM_THREADS="$t" OMP_WAIT_POLICY=passive timeout "$time_limit" taskset -c "0-$((t - 1))" "$@"; }
 
 # pcflow_run PIPELINE: the pipeline on $set into $mesh, as a JSON line like the
 # peers': seconds = its nodes' seconds without the file nodes' (io_seconds),
