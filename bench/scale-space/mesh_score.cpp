@@ -28,6 +28,11 @@
 //   barycentre_rmse, barycentre_max  with --shape: the distance of the
 //                            triangles' barycentres to the Sample shape with
 //                            its default parameters (shape.yaml samples it so);
+//   checks                   checkMesh's counts (geometry/meshing/mesh_checks.hpp):
+//                            non-manifold edges and vertices, inconsistently
+//                            oriented edges, duplicate and degenerate faces,
+//                            boundary edges and loops, Euler characteristic,
+//                            self-intersecting pairs;
 //   warnings                 readMesh's.
 // Errors: a message on stderr and exit status 2.
 #include <algorithm>
@@ -47,6 +52,7 @@
 #include "pcflow/geometry/io/read_points.hpp"
 #include "pcflow/geometry/io/scene_file.hpp"
 #include "pcflow/geometry/io/write_points.hpp"
+#include "pcflow/geometry/meshing/mesh_checks.hpp"
 #include "pcflow/geometry/metrics.hpp"
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/neighborhoods/spacing.hpp"
@@ -168,6 +174,16 @@ int score(const bench::HarnessArgs& args) {
                          {"input_vertex_fraction", static_cast<double>(coveredCount) / static_cast<double>(input.size())},
                          {"foreign_vertices", foreign},
                          {"warnings", mesh.warnings}};
+  const MeshChecks checks = checkMesh(mesh.vertices, mesh.triangles);
+  line["checks"] = {{"non_manifold_edges", checks.nonManifoldEdges},
+                    {"non_manifold_vertices", checks.nonManifoldVertices},
+                    {"inconsistent_edges", checks.inconsistentEdges},
+                    {"duplicate_faces", checks.duplicateFaces},
+                    {"degenerate_faces", checks.degenerateFaces},
+                    {"boundary_edges", checks.boundaryEdges},
+                    {"boundary_loops", checks.boundaryLoops},
+                    {"euler_characteristic", checks.eulerCharacteristic},
+                    {"self_intersections", checks.selfIntersections}};
   if (args.options.count("shape")) {
     std::vector<Vec3> barycentres;
     barycentres.reserve(mesh.triangles.size());

@@ -12,7 +12,7 @@ import sys
 VARIANTS = [  # (record name, row title, the paper's row in Fig. 13)
     ("pcflow-scale-space", "pcflow scale-space", "scale space"),
     ("pcflow-ball-pivot", "pcflow direct BallPivot", "BPA"),
-    ("open3d-bpa", "Open3D BPA, radii (1, 2) d̄", "BPA"),
+    ("open3d-bpa", "Open3D BPA, radii (1.5, 3) s", "BPA"),
     ("open3d-bpa-paper", "Open3D BPA, the paper's radius", "BPA"),
     ("open3d-poisson", "Open3D Poisson (depth 8)", "Poisson"),
     ("cgal-alpha", "CGAL scale-space (alpha)", "scale space"),
@@ -21,8 +21,11 @@ VARIANTS = [  # (record name, row title, the paper's row in Fig. 13)
 FIG13_SHAPES = ("wave1", "wave2", "sphere", "sharp")
 # Digne, Morel, Mehdi-Souzani, Lartigue 2011, Fig. 13: RMSE of the triangle barycentres to the true surface, ×10³
 PAPER = {"scale space": (0.19, 0.28, 0.04, 0.04), "BPA": (0.18, 0.24, 0.04, 1.2), "Poisson": (1.5, 43, 0.24, 4)}
-CHECKS = [("non_manifold_edges", "non-manifold edges"), ("inconsistent_edges", "inconsistently oriented edges"),
-          ("boundary_loops", "boundary loops"), ("self_intersections", "self-intersections")]
+# mesh_score's `checks` (geometry/meshing/mesh_checks.hpp), as the checks table shows them
+CHECKS = [("non_manifold_edges", "non-manifold edges"), ("non_manifold_vertices", "non-manifold vertices"),
+          ("inconsistent_edges", "inconsistent edges"), ("duplicate_faces", "duplicate faces"),
+          ("degenerate_faces", "degenerate faces"), ("boundary_loops", "boundary loops"),
+          ("euler_characteristic", "χ"), ("self_intersections", "self-intersecting pairs")]
 
 
 def load(path):
@@ -89,20 +92,24 @@ def mesh_cell(r):
     if not ok(r):
         return "failed"
     cell = f"{r['input_vertex_fraction'] * 100:.1f}% / {r['triangles'] / 1000:.0f}k"
-    checks = r.get("checks", {})
-    found = [f"{checks[key]} {label}" for key, label in CHECKS if checks.get(key)]
-    return cell + ("; " + ", ".join(found) if found else "")
+    return cell + (f" / {r['checks']['non_manifold_edges']}" if "checks" in r else "")
 
 
 def mesh_table(sets, names, variants, title, headers):
-    have_checks = any("checks" in r for s in names if s for r in sets[s].values())
-    note = ("; then the mesh checks that found something" if have_checks
-            else "; no mesh checks yet (geometry/meshing/mesh_checks.hpp)")
-    out = [f"**{title}: input points that are mesh vertices / triangles{note}**", "",
+    """Vertex fraction, triangles, non-manifold edges per method and input; then every check."""
+    out = [f"**{title}: input points that are mesh vertices / triangles / non-manifold edges**", "",
            row(["method"] + list(headers)), "|---" * (len(headers) + 1) + "|"]
     for v, title_, _ in variants:
         out.append(row([title_] + [mesh_cell(sets[s].get(v)) if s else "–" for s in names]))
     out.append("")
+    checked = [(title_, header, sets[s][v]) for v, title_, _ in variants for s, header in zip(names, headers)
+               if s and ok(sets[s].get(v)) and "checks" in sets[s][v]]
+    if checked:
+        out += [f"**{title}: mesh checks**", "", row(["method", "input"] + [label for _, label in CHECKS]),
+                "|---" * (len(CHECKS) + 2) + "|"]
+        for title_, header, r in checked:
+            out.append(row([title_, header.split(",")[0]] + [str(r["checks"][key]) for key, _ in CHECKS]))
+        out.append("")
     return out
 
 

@@ -14,9 +14,9 @@
 # spheres, default "100000 300000 1000000 3000000"; add 10000000 for 10M),
 # NOISE (the speed and growth spheres' noise sigma as a fraction of the
 # bounding-box diagonal, default 0.005), K (the peers' normal estimation and
-# orientation, default 16), BPA_RADII (Open3D's radii in mean
-# nearest-neighbor distances d, default "1 2"; Fig. 13 adds a row with the
-# paper's one radius, s sqrt(30/pi) for spacing s), ONLY (the variants to
+# orientation, default 16), BPA_RADII (Open3D's radii in spacings s of the
+# input, default "1.5 3": BallPivot's `auto`; Fig. 13 adds a row with the
+# paper's one radius, s sqrt(30/pi)), ONLY (the variants to
 # run, e.g. "cgal-alpha open3d-bpa"; default all), APPEND=1 (add to
 # results.jsonl), BUILD (pcflow's build folder, default build-bench,
 # configured with PCFLOW_BUILD_BENCH=ON), TIMEOUT (seconds per tool run,
@@ -41,7 +41,7 @@ results="$out/results.jsonl"
 t="${THREADS:-2}"
 k="${K:-16}"
 quick="${QUICK:-0}"
-bpa_radii="${BPA_RADII:-1 2}"
+bpa_radii="${BPA_RADII:-1.5 3}"
 time_limit="${TIMEOUT:-3600}"
 bunny_conf="$root/../shared/data/bun.conf"
 python=/usr/bin/python3  # Debian's, where python3-open3d lives
@@ -124,16 +124,18 @@ uptime_now() { uptime | sed 's/.*load average: //; s/,//g'; }
 pinned() { OMP_NUM_THREADS="$t" OMP_WAIT_POLICY=passive timeout "$time_limit" taskset -c "0-$((t - 1))" "$@"; }
 
 # pcflow_run PIPELINE: the pipeline on $set into $mesh, as a JSON line like the
-# peers': seconds = its nodes' seconds without the file nodes' (io_seconds),
+# peers': seconds = its nodes' seconds without the file nodes' (io_seconds: the
+# Read* and Write* nodes, the holes table among them),
 # peak RSS of the whole process (/usr/bin/time).
 pcflow_run() {
   local pipeline="$1" log="$work/pcflow.log" tm="$work/pcflow.time" wall rss
   pinned /usr/bin/time -f '%e %M' -o "$tm" "$pcflow_cli" run "$pipeline" --set "input=$data/$set.ply" \
-    --set "output=$mesh" --no-cache -q --progress json -j "$t" 2>"$log" >/dev/null || { tail -5 "$log" >&2; return 1; }
+    --set "output=$mesh" --set "holes=${mesh%.ply}.holes.md" --no-cache -q --progress json -j "$t" \
+    2>"$log" >/dev/null || { grep -v '^{' "$log" | tail -5 >&2; return 1; }
   read -r wall rss <"$tm"
   grep '^{' "$log" | jq -s -c --argjson wall "$wall" --argjson rss "$rss" --argjson t "$t" --arg p "$pipeline" '
     [.[] | select(.event == "node_finished")] as $f
-    | def io: .type | IN("ReadPoints", "WritePoints", "WriteMesh");
+    | def io: .type | IN("ReadPoints", "ReadMesh", "WritePoints", "WriteMesh", "WriteTable");
     {tool: "pcflow", pipeline: $p, threads: $t,
      seconds: ([$f[] | select(io | not) | .seconds] | add),
      io_seconds: ([$f[] | select(io) | .seconds] | add // 0),
@@ -160,8 +162,8 @@ variant() {
     jq -c --argjson h "$head" --arg name "$name" '$h + {variant: $name, failed: true}' <<<"{}" | tee -a "$results" >&2
   fi
 }
-# radii FACTORS: Open3D's radii, FACTORS times the input's mean nearest-neighbor distance
-radii() { awk -v d="$mean_nn" -v f="$1" 'BEGIN { n = split(f, a, " "); for (i = 1; i <= n; ++i) printf "%s%.9g", (i > 1 ? "," : ""), a[i] * d }'; }
+# radii FACTORS: Open3D's radii, FACTORS times the input's spacing (estimateSpacing, what `N spacing` resolves to)
+radii() { awk -v s="$spacing" -v f="$1" 'BEGIN { n = split(f, a, " "); for (i = 1; i <= n; ++i) printf "%s%.9g", (i > 1 ? "," : ""), a[i] * s }'; }
 
 for c in "${cases[@]}"; do
   read -r shape n noise normals part <<<"$c"
@@ -169,7 +171,7 @@ for c in "${cases[@]}"; do
   say "$set (true normals: $normals)"
   make_input "$shape" "$n" "$noise" "$normals"
   info=$(cat "$data/$set.json")
-  mean_nn=$(jq -r .mean_nn <<<"$info")
+  spacing=$(jq -r .spacing <<<"$info")
   shape_args=()
   [[ "$shape" == bunny ]] || shape_args=(--shape "$shape")
   o3d_normals=(--estimate-normals "$k")
@@ -185,7 +187,7 @@ for c in "${cases[@]}"; do
   done
   variant open3d-bpa run_open3d bpa --radii "$(radii "$bpa_radii")"
   # the paper's rule (its §5): BPA's ball is the scale space's, the radius whose disc holds 30 points
-  [[ "$normals" == yes ]] && variant open3d-bpa-paper run_open3d bpa --radii "$(jq -r '.spacing * (30 / 3.14159265358979 | sqrt)' <<<"$info")"
+  [[ "$normals" == yes ]] && variant open3d-bpa-paper run_open3d bpa --radii "$(radii "$(awk 'BEGIN { print sqrt(30 / 3.14159265358979) }')")"
   variant open3d-poisson run_open3d poisson --depth 8
   variant cgal-alpha run_cgal alpha
   variant cgal-front run_cgal advancing-front
