@@ -186,6 +186,7 @@ Param& Param::allowAuto(std::string meaning) {
 }
 Param& Param::optional() { optional_ = true; return *this; }
 Param& Param::doc(std::string text) { doc_ = std::move(text); return *this; }
+Param& Param::alsoReads(AlsoReads files) { alsoReads_ = std::move(files); return *this; }
 
 std::string Param::typeDescription() const {
   std::string range;

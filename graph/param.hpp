@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -93,6 +94,11 @@ class Param {
   Param& preset(std::string name, std::vector<double> values);
   Param& optional();               // may stay unset: no default, not required
   Param& doc(std::string text);
+  // inputPath: the other files a node reads along with this one, found from
+  // its path (ReadPoints: the scans a .conf lists). Cache keys hash them too,
+  // so editing one reruns the node.
+  using AlsoReads = std::function<std::vector<std::string>(const std::string& path)>;
+  Param& alsoReads(AlsoReads files);
 
   const std::string& name() const { return name_; }
   ParamKind kind() const { return kind_; }
@@ -104,6 +110,10 @@ class Param {
   const std::string& autoMeaning() const { return autoMeaning_; }
   const std::vector<std::pair<std::string, std::vector<double>>>& presets() const { return presets_; }
   LengthUnit bareUnit() const { return bareUnit_; }
+  // The files alsoReads() names for `path`; none when it was not given.
+  std::vector<std::string> filesAlsoRead(const std::string& path) const {
+    return alsoReads_ ? alsoReads_(path) : std::vector<std::string>{};
+  }
 
   // "integer", "real in [0, 1]", "length (0.02 | N spacing | N diagonal | auto)" ...
   std::string typeDescription() const;
@@ -134,6 +144,7 @@ class Param {
   LengthUnit bareUnit_ = LengthUnit::absolute;
   bool optional_ = false;
   std::string doc_;
+  AlsoReads alsoReads_;
 };
 
 // The closest candidate to `word` by edit distance, for "did you mean"

@@ -12,8 +12,15 @@ std::string canonicalParams(const PipelineNode& node, FileDigests& files) {
     auto value = node.params.find(param.name());
     if (value == node.params.end()) continue;
     if (param.kind() == ParamKind::inputPath) {
-      const auto digest = files.of(std::get<std::string>(value->second));
-      params[param.name()] = {{"content", digest ? digest->hex() : "missing"}};
+      const std::string& path = std::get<std::string>(value->second);
+      auto content = [&](const std::string& file) {
+        const auto digest = files.of(file);
+        return digest ? digest->hex() : "missing";
+      };
+      params[param.name()] = {{"content", content(path)}};
+      // only when there are any, so the keys of single-file reads stay as they were
+      for (const std::string& other : param.filesAlsoRead(path))
+        params[param.name()]["also"].push_back(content(other));
     } else if (param.kind() == ParamKind::outputPath) {
       // the file this run writes: the same relative path run from another
       // folder is another file, and a hit there would write nothing

@@ -16,9 +16,10 @@ namespace pcflow {
 
 using InputDigests = std::map<std::string, std::vector<Digest>, std::less<>>;
 
-// The parameters in canonical JSON; read files appear as their content
-// digest ("missing" when unreadable, so the node runs and reports why),
-// written files as their absolute, normal path.
+// The parameters in canonical JSON; read files (and those each brings along,
+// Param::alsoReads) appear as their content digest ("missing" when
+// unreadable, so the node runs and reports why), written files as their
+// absolute, normal path.
 std::string canonicalParams(const PipelineNode& node, FileDigests& files);
 
 Digest nodeKey(const PipelineNode& node, const InputDigests& inputs, FileDigests& files);

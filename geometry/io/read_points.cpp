@@ -18,15 +18,16 @@
 #include "pcflow/geometry/io/off.hpp"
 #include "pcflow/geometry/io/pcd.hpp"
 #include "pcflow/geometry/io/ply.hpp"
+#include "pcflow/geometry/io/scan_conf.hpp"
 #include "pcflow/geometry/io/xyz.hpp"
 
 namespace pcflow {
 
 namespace {
 
-enum class FileKind { ply, text, pcd, off, obj };
+enum class FileKind { ply, text, pcd, off, obj, conf };
 
-constexpr const char* kSupportedExtensions = ".ply .xyz .txt .pts .pcd .off .obj";
+constexpr const char* kSupportedExtensions = ".ply .xyz .txt .pts .pcd .off .obj .conf";
 
 FileKind kindOf(const std::filesystem::path& file) {
   std::string extension = file.extension().string();
@@ -37,6 +38,7 @@ FileKind kindOf(const std::filesystem::path& file) {
   if (extension == ".pcd") return FileKind::pcd;
   if (extension == ".off") return FileKind::off;
   if (extension == ".obj") return FileKind::obj;
+  if (extension == ".conf") return FileKind::conf;
   throw FormatError(file.string(),
                     (extension.empty() ? std::string("no file extension")
                                        : "unknown point file extension '" + extension + "'") +
@@ -45,6 +47,7 @@ FileKind kindOf(const std::filesystem::path& file) {
 
 // `columns` names the values of text rows; other formats name their fields
 // in their headers, so a `columns` option there is a mistake worth reporting.
+// (A .conf passes it on to its scans, where readPoints checks it again.)
 void rejectColumnsOption(const std::filesystem::path& file, const ReadOptions& options) {
   if (!options.columns.empty())
     throw FormatError(file.string(),
@@ -71,7 +74,7 @@ std::ifstream openForReading(const std::filesystem::path& file) {
 
 PointTable readPoints(const std::filesystem::path& file, const ReadOptions& options) {
   const FileKind kind = kindOf(file);
-  if (kind != FileKind::text) rejectColumnsOption(file, options);
+  if (kind != FileKind::text && kind != FileKind::conf) rejectColumnsOption(file, options);
   // Each reader ends with checkFiniteCoordinates, so every result here has
   // been through the same validation.
   switch (kind) {
@@ -80,6 +83,7 @@ PointTable readPoints(const std::filesystem::path& file, const ReadOptions& opti
     case FileKind::pcd: return readPcd(file, options);
     case FileKind::off: return readOff(file, options);
     case FileKind::obj: return readObjVertices(file, options);
+    case FileKind::conf: return readConfPoints(file, options);
   }
   throw FormatError(file.string(), "unhandled file kind");
 }
@@ -87,15 +91,27 @@ PointTable readPoints(const std::filesystem::path& file, const ReadOptions& opti
 std::vector<std::string> probeColumns(const std::filesystem::path& file,
                                       const ReadOptions& options) {
   const FileKind kind = kindOf(file);
-  if (kind != FileKind::text) rejectColumnsOption(file, options);
+  if (kind != FileKind::text && kind != FileKind::conf) rejectColumnsOption(file, options);
   switch (kind) {
     case FileKind::ply: return probePlyColumns(file);
     case FileKind::text: return probeXyzColumns(file, options);
     case FileKind::pcd: return probePcdColumns(file);
     case FileKind::off: return probeOffColumns(file);
     case FileKind::obj: return probeObjColumns(file);
+    case FileKind::conf: return probeConfColumns(file, options);
   }
   throw FormatError(file.string(), "unhandled file kind");
+}
+
+std::vector<std::filesystem::path> filesAlsoRead(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> files;
+  try {
+    if (kindOf(file) == FileKind::conf)
+      for (const ScanPose& scan : readScanConf(file)) files.push_back(scan.file);
+  } catch (const FormatError&) {
+    // an unknown extension or a broken .conf: reading it reports that
+  }
+  return files;
 }
 
 std::string readFileBytes(const std::filesystem::path& file) {

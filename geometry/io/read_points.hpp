@@ -14,7 +14,9 @@
 namespace pcflow {
 
 // Reads a point file with the reader its extension names (case-insensitive):
-// .ply; .xyz .txt .pts (text rows); .pcd; .off; .obj (vertices only).
+// .ply; .xyz .txt .pts (text rows); .pcd; .off; .obj (vertices only); .conf
+// (a Scanalyze alignment: its scans as one cloud, readConfPoints in
+// scan_conf.hpp; `options` applies to each scan).
 // Throws FormatError for another extension, for a file that cannot be read
 // ("cannot open 'x.ply': No such file or directory"), for malformed content,
 // and for non-finite coordinates unless options.dropInvalid. An empty cloud is
@@ -24,10 +26,17 @@ PointTable readPoints(const std::filesystem::path& file, const ReadOptions& opti
 // The column names readPoints would produce for `file`, from its header only
 // (PLY/PCD header; XYZ: options.columns or the first data row; OFF: the
 // header keyword; OBJ: the first lines, so a `normal` it promises may still be
-// dropped, with a warning, when the file's vn count differs from its v count).
+// dropped, with a warning, when the file's vn count differs from its v count;
+// .conf: the columns its scans share, then `scan`).
 // For checking a pipeline before anything runs.
 std::vector<std::string> probeColumns(const std::filesystem::path& file,
                                       const ReadOptions& options = {});
+
+// The other files readPoints(file) reads: the scans a .conf lists, missing
+// ones too (one that appears changes what is read); none for other formats,
+// nor for a .conf that cannot be read (readPoints says why). What a cache
+// key must hash besides `file`.
+std::vector<std::filesystem::path> filesAlsoRead(const std::filesystem::path& file);
 
 // ---- Building blocks of the readers ---------------------------------------
 

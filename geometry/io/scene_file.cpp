@@ -48,33 +48,15 @@ SceneCloud readPointFile(const fs::path& file) {
 }
 
 std::vector<SceneCloud> readConf(const fs::path& file) {
+  ExistingScans found = findExistingScans(file);
   std::vector<SceneCloud> clouds;
-  std::vector<std::string> missing;
-  std::error_code error;
-  for (const ScanPose& scan : readScanConf(file)) {
-    if (!fs::exists(scan.file, error)) {
-      missing.push_back(scan.file.filename().string());
-      continue;
-    }
+  for (const ScanPose& scan : found.scans) {
     SceneCloud cloud = readPointFile(scan.file);
-    for (Vec3& p : cloud.table.positions) p = scan.apply(p);
+    scan.apply(cloud.table);  // sibling normals attached first turn with the scan
     cloud.moved = true;
-    // the normals turn with the scan
-    for (ColumnData& column : cloud.table.columns)
-      if (column.name == "normal")
-        for (std::size_t i = 0; i + 2 < column.values.size(); i += 3) {
-          const Vec3 n = scan.rotation * Vec3(column.values.at(i), column.values.at(i + 1), column.values.at(i + 2));
-          for (int c = 0; c < 3; ++c) column.values.set(i + static_cast<std::size_t>(c), n[c]);
-        }
     clouds.push_back(std::move(cloud));
   }
-  if (clouds.empty()) throw FormatError(file.string(), "none of the scans it lists exists");
-  if (!missing.empty()) {
-    std::string list;
-    for (const auto& name : missing) list += (list.empty() ? "" : ", ") + name;
-    clouds.front().table.warnings.push_back(std::to_string(missing.size()) + " of the scans " + file.filename().string() +
-                                            " lists are not there: " + list);
-  }
+  if (!found.missingWarning.empty()) clouds.front().table.warnings.push_back(std::move(found.missingWarning));
   return clouds;
 }
 

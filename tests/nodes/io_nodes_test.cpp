@@ -31,6 +31,40 @@ TEST_CASE("ReadPoints knows a file's columns before it runs", "[nodes]") {
   CHECK(pipeline.node("r").outputColumns.at("points") == std::vector<std::string>{"normal"});
 }
 
+TEST_CASE("ReadPoints reads a Scanalyze .conf as one cloud with a scan column", "[nodes]") {
+  test::TempDir dir;
+  // one point per scan; b's pose turns it a (written) quarter turn about z,
+  // applied inverted: (1, 0, 0) -> (0, -1, 0), then shifts it by (0, 0, 5)
+  test::writeFile(dir / "a.xyz", "1 0 0\n");
+  test::writeFile(dir / "b.xyz", "1 0 0\n");
+  test::writeFile(dir / "model.conf", "bmesh a.xyz 0 0 0 0 0 0 1\nbmesh gone.xyz 0 0 0 0 0 0 1\n"
+                                      "bmesh b.xyz 0 0 5 0 0 0.70710678 0.70710678\n");
+  const std::string yaml = "pcflow: 1\nnodes:\n  r: { type: ReadPoints, params: { path: " + (dir / "model.conf").string() + " } }\n";
+  const Pipeline pipeline = loadPipelineText(yaml, test::testRegistry());
+  CHECK(pipeline.node("r").outputColumns.at("points") == std::vector<std::string>{"scan"});
+  const auto result = test::runPipeline(yaml);
+  const auto& cloud = result.output("r").as<PointCloud>();
+  REQUIRE(cloud.size() == 2);
+  CHECK(cloud.positions()[0] == Vec3(1, 0, 0));
+  CHECK((cloud.positions()[1] - Vec3(0, -1, 5)).norm() < 1e-12);
+  const auto scan = cloud.column("scan").as<std::int32_t>();
+  CHECK(std::vector<std::int32_t>(scan.begin(), scan.end()) == std::vector<std::int32_t>{0, 1});
+  REQUIRE(result.record("r").warnings.size() == 1);
+  CHECK_THAT(result.record("r").warnings[0], Catch::Contains("gone.xyz"));
+}
+
+TEST_CASE("ReadPoints refuses a .conf none of whose scans exists before it runs", "[nodes]") {
+  test::TempDir dir;
+  test::writeFile(dir / "gone.conf", "bmesh a.xyz 0 0 0 0 0 0 1\n");
+  try {
+    loadPipelineText("pcflow: 1\nnodes:\n  r: { type: ReadPoints, params: { path: " + (dir / "gone.conf").string() + " } }\n",
+                     test::testRegistry());
+    FAIL("the pipeline loaded");
+  } catch (const PipelineError& error) {
+    CHECK_THAT(error.what(), Catch::Contains("none of the scans it lists exists"));
+  }
+}
+
 TEST_CASE("ReadPoints reads the shared bunny with its point count", "[nodes]") {
   PCFLOW_REQUIRE_DATA(data);
   const auto result = test::runPipeline("pcflow: 1\nnodes:\n  r: { type: ReadPoints, params: { path: " + (data / "bunny100k.xyz").string() +

@@ -59,6 +59,23 @@ TEST_CASE("key: a read file enters by its content, not its name", "[runtime][key
   CHECK(readKey("a.xyz") != before);  // the same name, other bytes
 }
 
+TEST_CASE("key: the scans a .conf lists enter by their content too", "[runtime][key]") {
+  test::TempDir folder;
+  test::writeFile(folder / "a.xyz", "0 0 0\n1 0 0\n");
+  test::writeFile(folder / "model.conf", "bmesh a.xyz 0 0 0 0 0 0 1\nbmesh b.xyz 0 0 0 0 0 0 1\n");
+  auto readKey = [&] {
+    return keyOf("pcflow: 1\nnodes:\n  raw: { type: ReadPoints, params: { path: " + (folder / "model.conf").string() + " } }\n",
+                 "raw");
+  };
+  const Digest before = readKey();
+  CHECK(readKey() == before);
+  test::writeFile(folder / "a.xyz", "0 0 0\n2 0 0\n");
+  const Digest edited = readKey();
+  CHECK(edited != before);  // a scan's bytes, the .conf unchanged
+  test::writeFile(folder / "b.xyz", "0 0 0\n");
+  CHECK(readKey() != edited);  // a missing scan appearing
+}
+
 TEST_CASE("key: parameters enter typed, with defaults filled in", "[runtime][key]") {
   auto lineKey = [](const std::string& params) {
     return keyOf("pcflow: 1\nnodes:\n  line: { type: Line, params: { " + params + " } }\n", "line");

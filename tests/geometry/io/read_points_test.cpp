@@ -193,7 +193,7 @@ TEST_CASE("readPoints reports unknown extensions and unreadable files", "[io]") 
   SECTION("an unknown extension lists the supported ones") {
     writeFile(dir / "cloud.las", "LASF");
     CHECK_THAT(formatErrorOf([&] { readPoints(dir / "cloud.las"); }).what(),
-               Contains("unknown point file extension '.las' (supported: .ply .xyz .txt .pts .pcd .off .obj)"));
+               Contains("unknown point file extension '.las' (supported: .ply .xyz .txt .pts .pcd .off .obj .conf)"));
   }
   SECTION("no extension") {
     writeFile(dir / "cloud", "1 2 3\n");
