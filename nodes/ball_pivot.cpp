@@ -66,6 +66,9 @@ static std::vector<double> ballRadii(NodeContext& context, const PointCloud& clo
   }();
   std::vector<double> radii;
   for (const std::string& item : items) {
+    if (item == "auto")
+      throw std::invalid_argument("radii: auto stands alone (radii: [auto]); otherwise give lengths: 0.002, "
+                                  "2 spacing, 0.001 diagonal");
     Length length;
     try {
       length = std::get<Length>(lengthParam.parse(ParamText{.scalar = item}));
@@ -95,17 +98,27 @@ static Table holesTable(Positions vertices, const std::vector<std::array<Index, 
 static void runBallPivot(NodeContext& context) {
   const PointCloud& cloud = context.in<PointCloud>("points");
   if (cloud.size() < 3)
-    throw std::invalid_argument("the cloud has " + std::to_string(cloud.size()) + " points: a triangle needs 3");
+    throw std::invalid_argument("the cloud has " + std::to_string(cloud.size()) +
+                                (cloud.size() == 1 ? " point" : " points") + ": a triangle needs 3");
+  const std::span<const Vec3> normals = cloud.vectors("normal");
+  if (std::none_of(normals.begin(), normals.end(), [](const Vec3& n) { return n.allFinite() && n.squaredNorm() > 0; }))
+    throw std::invalid_argument("no point has a usable normal (all are zero or not finite: PCAFrame's undefined "
+                                "frames, points on a line?); a triangle needs three points with normals");
   const BallPivotOptions options{.radii = ballRadii(context, cloud)};
-  const BallPivotMesh pivoted = ballPivot(cloud.positions(), cloud.vectors("normal"), options,
+  if (const double diagonal = cloudDiagonal(cloud); options.radii.back() > 0.1 * diagonal)
+    context.warn("the ball radius " + shortNumber(options.radii.back()) + " is " +
+                 shortNumber(options.radii.back() / diagonal) + " of the bounding-box diagonal: such a ball bridges "
+                 "over the shape's detail and its neighbor lists grow as the square of it; a few spacings is the usual "
+                 "scale (auto: 1.5 and 3)");
+  const BallPivotMesh pivoted = ballPivot(cloud.positions(), normals, options,
                                           context.progress(ballPivotWork(cloud.size(), options)));
   if (pivoted.triangles.empty()) {
     std::string spacing;
     try {
-      spacing = "; the spacing is " + std::to_string(cloudSpacing(cloud));
+      spacing = "; the spacing is " + shortNumber(cloudSpacing(cloud));
     } catch (const std::invalid_argument&) {
     }
-    throw std::invalid_argument("no ball of radius " + std::to_string(options.radii.back()) +
+    throw std::invalid_argument("no ball of radius " + shortNumber(options.radii.back()) +
                                 " touches three points with none inside" + spacing +
                                 ": use larger radii (about 1.5 to 3 spacings), or auto");
   }
@@ -126,7 +139,11 @@ static void runBallPivot(NodeContext& context) {
 
   const std::vector<std::array<Index, 3>> triangles = mesh.triangles();
   Table holes = holesTable(cloud.positions(), triangles);
-  const double usedShare = 100.0 * static_cast<double>(pivoted.usedPoints) / static_cast<double>(cloud.size());
+  std::vector<std::uint8_t> corner(cloud.size(), 0);
+  for (const auto& triangle : triangles)
+    for (Index v : triangle) corner[v] = 1;
+  const double usedShare = 100.0 * static_cast<double>(std::count(corner.begin(), corner.end(), 1)) /
+                           static_cast<double>(cloud.size());
   char used[64];
   std::snprintf(used, sizeof used, "%.2f%%", usedShare);
   context.note("triangles", std::to_string(triangles.size()));

@@ -8,7 +8,7 @@
 
 namespace pcflow::nodes {
 
-static std::string shortNumber(double value) {
+std::string shortNumber(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
   return text;

@@ -15,6 +15,8 @@ namespace pcflow::nodes {
 // for --explain.
 double resolveLength(NodeContext& context, std::string_view name, const PointCloud& cloud,
                      const std::function<double()>& autoRule = {});
+// A length for a message or a note: 6 significant digits ("0.00208909", "1e-300").
+std::string shortNumber(double value);
 // The same for a length given as a value (an item of a list parameter),
 // noted and named in errors as `name`.
 double resolveLength(NodeContext& context, const Length& length, std::string_view name, const PointCloud& cloud,

@@ -47,8 +47,8 @@ static NodeSpec mcmStepSpec() {
 static void runMcmStep(NodeContext& context) {
   const PointCloud& cloud = context.in<PointCloud>("points");
   if (cloud.size() < 4)
-    throw std::invalid_argument("the cloud has " + std::to_string(cloud.size()) +
-                                " points: a regression plane needs a point and 3 neighbors");
+    throw std::invalid_argument("the cloud has " + std::to_string(cloud.size()) + (cloud.size() == 1 ? " point" : " points") +
+                                ": a regression plane needs a point and 3 neighbors");
   MeanCurvatureMotionOptions options;
   options.radius = resolveLength(context, "radius", cloud,
                                  [&] { return radiusForNeighbors(cloudSpacing(cloud), kAutoNeighbors); });
@@ -59,17 +59,21 @@ static void runMcmStep(NodeContext& context) {
   if (motion.kept.size() < 3) {
     std::string spacing;
     try {
-      spacing = " (the spacing is " + std::to_string(cloudSpacing(cloud)) + ")";
+      spacing = " (the spacing is " + shortNumber(cloudSpacing(cloud)) + ")";
     } catch (const std::invalid_argument&) {
     }
-    throw std::invalid_argument("radius " + std::to_string(options.radius) + " leaves " +
+    throw std::invalid_argument("radius " + shortNumber(options.radius) + " leaves " +
                                 std::to_string(motion.kept.size()) + " of " + std::to_string(cloud.size()) +
                                 " points with 3 neighbors" + spacing + ": use a larger radius, or auto");
   }
   if (motion.removed())
     context.warn(std::to_string(motion.removed()) + " of " + std::to_string(cloud.size()) +
-                 " points have fewer than 3 neighbors within r = " + std::to_string(options.radius) + ": removed");
+                 " points have fewer than 3 neighbors within r = " + shortNumber(options.radius) + ": removed");
   context.note("removed", std::to_string(motion.removed()));
+  if (const double diagonal = cloudDiagonal(cloud); options.radius > 0.1 * diagonal)
+    context.warn("the radius " + shortNumber(options.radius) + " is " + shortNumber(options.radius / diagonal) +
+                 " of the bounding-box diagonal: each ball holds much of the cloud, so the points are pressed onto "
+                 "a few planes and the shape is lost; a few spacings is the usual scale (auto: about 30 neighbors)");
 
   // `origin`: the input's own when it has one (chained smoothers point into the raw cloud)
   const PointCloud kept = motion.removed() ? cloud.selectRows(motion.kept) : cloud;

@@ -17,7 +17,7 @@ static NodeSpec writeMeshSpec() {
       .input("mesh", typeOf<Mesh>())
       .param(Param::outputPath("path").doc("the file to write; its folder is created"))
       .param(Param::choice("format", {"auto", "ply", "ply_ascii", "off", "obj", "stl"}).def("auto").doc(
-          "auto: from the extension (.off, .obj, .stl; otherwise binary ply)"))
+          "auto: from the extension (.ply binary, .off, .obj, .stl; another extension is an error)"))
       .doc("Vertices in the mesh's order and its triangles. What each format keeps of the vertex columns: PLY "
            "every one, in its own type (x y z as doubles; ReadMesh reads them back, `origin` included); OBJ "
            "`normal` (`vn` lines); OFF and STL none. Positions read back as the same doubles from PLY, OFF and "
@@ -31,6 +31,11 @@ static MeshFormat meshFormat(const std::string& format, const std::filesystem::p
   if (format == "auto") {
     const std::string extension = lowercaseExtension(path);  // ".off", or empty
     name = extension.empty() ? "" : extension.substr(1);
+    // a mesh written under a name nothing reads it back by is a trap (k.xyz, a file without extension)
+    if (name != "ply" && name != "off" && name != "obj" && name != "stl")
+      throw std::invalid_argument("'" + path.string() + "': " +
+                                  (extension.empty() ? std::string("no extension") : "the extension '" + extension + "'") +
+                                  " names no mesh format; use .ply, .off, .obj or .stl, or set `format`");
   }
   if (name == "off") return MeshFormat::off;
   if (name == "obj") return MeshFormat::obj;

@@ -1,6 +1,7 @@
 #include "pcflow/geometry/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <xxhash.h>
 
@@ -137,6 +138,11 @@ AtomicFile::AtomicFile(const std::filesystem::path& requestedPath) : impl_(std::
   }
   impl.finalPath = finalPath;
   if (std::filesystem::is_directory(finalPath, ignored)) cannotWrite(finalPath, "it is a folder");
+  // A device, a FIFO or a socket would be replaced by the rename, not
+  // written (as root, /dev/null became a regular file): refused.
+  const std::filesystem::file_status existing = std::filesystem::status(finalPath, ignored);
+  if (std::filesystem::exists(existing) && !std::filesystem::is_regular_file(existing))
+    cannotWrite(finalPath, "it is not a regular file (a device, FIFO or socket); name a file");
   const std::filesystem::path folder =
       finalPath.has_parent_path() ? finalPath.parent_path() : std::filesystem::path(".");
   // O_EXCL: a temp name left by a crashed process with the same pid is
@@ -156,6 +162,11 @@ AtomicFile::AtomicFile(const std::filesystem::path& requestedPath) : impl_(std::
       cannotWrite(finalPath, "the folder '" + folder.string() + "' is not writable (" +
                                  std::strerror(error) + ")");
     cannotWrite(finalPath, std::strerror(error));
+  }
+  // An existing file keeps its permissions (a private file stays private).
+  if (std::filesystem::exists(existing)) {
+    struct stat info {};
+    if (::stat(finalPath.c_str(), &info) == 0) ::fchmod(impl.descriptor, info.st_mode & 07777);
   }
   impl.buffer = std::make_unique<DescriptorBuffer>(impl.descriptor);
   impl.stream = std::make_unique<std::ostream>(impl.buffer.get());

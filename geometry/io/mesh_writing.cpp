@@ -3,6 +3,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <mutex>
 #include <string>
 
 #include "pcflow/geometry/io/format_error.hpp"
@@ -75,6 +76,9 @@ void writeStl(const TriangleMeshView& mesh, std::ostream& out, const std::string
       throw FormatError(name, "cannot write '" + name + "': triangle " + std::to_string(f) +
                                   " would make the mesh non-manifold, which STL through OpenMesh cannot hold");
   }
+  // OpenMesh's STL writer announces itself on its log ("[STLWriter] : write binary file")
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { omlog().disable(); });
   if (!OpenMesh::IO::write_mesh(kernel, out, "stl", OpenMesh::IO::Options::Binary))
     throw FormatError(name, "cannot write '" + name + "': OpenMesh's STL writer failed");
 }

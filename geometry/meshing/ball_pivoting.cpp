@@ -24,6 +24,8 @@ constexpr double kTwoPi = 6.283185307179586;
 // A point closer than (1 - kEmptySlack) ρ to a ball's centre is inside it;
 // the three points the ball touches sit at ρ up to rounding.
 constexpr double kEmptySlack = 1e-9;
+// Pivot angles within this of 0 (radians) are 0: rounding, not a turn.
+constexpr double kCocircular = 1e-9;
 
 // The centre of the ball of radius rho through a, b, c on the side of the
 // triangle's normal (b - a) x (c - a); none when the circumradius exceeds rho.
@@ -231,7 +233,10 @@ class Pivoter {
       if (!centre) continue;
       const Vec3 to = *centre - mid;
       double angle = std::atan2(axis.dot(start.cross(to)), start.dot(to));
-      if (angle <= 0) angle += kTwoPi;
+      // a point on the current ball's own sphere (a cocircular quad of a
+      // regular grid) is touched at once: angle 0, whatever the rounding
+      if (angle < -kCocircular) angle += kTwoPi;
+      else angle = std::max(angle, 0.0);
       if (angle < bestAngle || (angle == bestAngle && k < best.point)) {
         bestAngle = angle;
         best = {k, *centre};

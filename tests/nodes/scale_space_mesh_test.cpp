@@ -262,3 +262,69 @@ nodes:
                  "trajectory: smooth.trajectory }, params: { to_step: 9 }")),
              Catch::Contains("the trajectory has steps 0 to 4"));
 }
+
+TEST_CASE("BallPivot meshes an exactly regular grid: cocircular quads are touched at once", "[nodes][ball_pivot]") {
+  // every quad of the grid is cocircular: the fourth point lies on the pivoting ball's sphere from the start
+  std::vector<Vec3> grid;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) grid.emplace_back(0.01 * i, 0.01 * j, 0);
+  const PointCloud cloud = PointCloud(grid).with(Column::vectors("normal", std::vector<Vec3>(grid.size(), Vec3::UnitZ())));
+  const auto result = test::runPipeline(kBallPivotOnInput, {.bindings = {{"cloud", Value::of(cloud)}}});
+  const MeshChecks checks = checksOf(result.output("mesh", "mesh").as<Mesh>());
+  CHECK(checks.faces == 2 * 59 * 59);
+  CHECK(checks.boundaryLoops == 1);
+  CHECK(checks.nonManifoldVertices == 0);
+}
+
+TEST_CASE("What a hostile review found: wrong wiring, bad lengths and names are clear errors",
+          "[nodes][ball_pivot][back_track][bad_input]") {
+  // BackTrack given a mesh of other points than its trajectory's, even a smaller one
+  const std::string mismatched = R"(pcflow: 1
+nodes:
+  a: { type: Sample, params: { shape: sphere, n: 3000, seed: 1 } }
+  b: { type: Sample, params: { shape: sphere, n: 2000, seed: 2 } }
+  smooth_a: { type: MCMStep, in: { points: a } }
+  smooth_b: { type: MCMStep, in: { points: b } }
+  mesh: { type: BallPivot, in: { points: smooth_b.points } }
+  back: { type: BackTrack, in: { mesh: mesh.mesh, trajectory: smooth_a.trajectory } }
+)";
+  CHECK_THAT(test::runError(mismatched), Catch::Contains("not where the trajectory's last step puts"));
+
+  // a ball radius of auto mixed with lengths; no usable normal
+  const PointCloud plane = planeWithHole(2000, 0.1);
+  Runtime runtime(test::testRegistry());
+  const auto ballPivotWith = [&](const std::string& radii, const PointCloud& cloud) {
+    return runtime
+        .run(loadPipelineText(R"(pcflow: 1
+nodes:
+  cloud: { type: Input, params: { columns: [normal] } }
+  mesh: { type: BallPivot, in: { points: cloud }, params: { radii: [)" + radii + "] } }\n",
+                              test::testRegistry()),
+             {.useCache = false, .bindings = {{"cloud", Value::of(cloud)}}})
+        .error();
+  };
+  CHECK_THAT(ballPivotWith("auto, 2 spacing", plane), Catch::Contains("auto stands alone"));
+  const PointCloud unusable = plane.with(Column::vectors("normal", std::vector<Vec3>(plane.size(), Vec3::Zero())));
+  CHECK_THAT(ballPivotWith("auto", unusable), Catch::Contains("no point has a usable normal"));
+
+  // a radius that is most of the cloud: a warning that says so
+  const auto huge = test::runPipeline(R"(pcflow: 1
+nodes:
+  s: { type: Sample, params: { shape: sphere, n: 2000, seed: 1 } }
+  smooth: { type: MCMStep, in: { points: s }, params: { radius: 0.5 diagonal, iterations: 1 } }
+)");
+  REQUIRE(huge.record("smooth").warnings.size() == 1);
+  CHECK_THAT(huge.record("smooth").warnings[0], Catch::Contains("of the bounding-box diagonal"));
+
+  // a mesh file name no reader takes back
+  test::TempDir dir;
+  const std::string written = (dir / "mesh.xyz").string();
+  CHECK_THAT(test::runError(R"(pcflow: 1
+nodes:
+  s: { type: Sample, params: { shape: sphere, n: 2000, seed: 1 } }
+  mesh: { type: BallPivot, in: { points: s } }
+  save: { type: WriteMesh, in: { mesh: mesh.mesh }, params: { path: ")" + written + R"(" } }
+)"),
+             Catch::Contains("names no mesh format"));
+  CHECK(dir.entries().empty());
+}

@@ -2,6 +2,7 @@
 // new content, never a partial file, and no temp file is left behind.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -136,4 +137,28 @@ TEST_CASE("AtomicFile writes through a symbolic link: the target changes, the li
   fresh.commit();
   CHECK(std::filesystem::is_symlink(dir / "dangling.ply"));
   CHECK(readFile(dir / "fresh.ply") == "x");
+}
+
+TEST_CASE("AtomicFile refuses a FIFO (or device) target instead of replacing it", "[io]") {
+  TempDir dir;
+  const auto fifo = dir / "pipe.ply";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THAT(formatErrorOf([&] { AtomicFile output(fifo); }).what(), Contains("not a regular file"));
+  CHECK(std::filesystem::is_fifo(fifo));
+  CHECK(dir.entries() == std::vector<std::string>{"pipe.ply"});
+  CHECK_THAT(formatErrorOf([&] { AtomicFile output("/dev/null"); }).what(), Contains("not a regular file"));
+  CHECK(std::filesystem::is_character_file("/dev/null"));
+}
+
+TEST_CASE("AtomicFile keeps an existing file's permissions", "[io]") {
+  TempDir dir;
+  const auto file = dir / "private.ply";
+  writeFile(file, "old");
+  std::filesystem::permissions(file, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  AtomicFile output(file);
+  output.stream() << "new";
+  output.commit();
+  CHECK(readFile(file) == "new");
+  CHECK(std::filesystem::status(file).permissions() ==
+        (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write));
 }
