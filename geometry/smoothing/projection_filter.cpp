@@ -4,8 +4,7 @@
 #include <string>
 
 #include "pcflow/geometry/fits/ball_plane_fits.hpp"
-#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
-#include "pcflow/geometry/parallel.hpp"
+#include "pcflow/geometry/neighborhoods/each_ball.hpp"
 
 namespace pcflow {
 
@@ -47,16 +46,9 @@ std::vector<Vec3> projectionFilter(Positions points, double radius, std::size_t 
 std::vector<std::size_t> ballSizes(Positions points, double radius, std::size_t maxNeighbors,
                                    const ProgressFn& progress) {
   const KdTree tree(points, KdTree::defaultLeafSize, progress);
-  const std::span<const Index> order = tree.leafOrder();
   std::vector<std::size_t> sizes(points.size());
-  parallelFor(points.size(), [&](std::size_t slot) {
-    const Index i = order[slot];
-    thread_local std::vector<Index> ball;
-    thread_local std::vector<double> sqDistances;
-    if (maxNeighbors) tree.radius(points[i], radius, ball, sqDistances, maxNeighbors);
-    else tree.radiusUnordered(points[i], radius, ball);
-    sizes[i] = ball.size();
-  }, progress);
+  forEachBall(tree, radius, maxNeighbors, [&](Index i, std::span<const Index> ball) { sizes[i] = ball.size(); },
+              progress);
   return sizes;
 }
 
