@@ -164,6 +164,24 @@ TEST_CASE("BallPivot on a plane with a hole: the border and one loop around the 
   CHECK(checks.eulerCharacteristic == 0);  // a disc with a hole
 }
 
+TEST_CASE("BallPivot's meshes of the smooth Sample shapes have no crossing triangles", "[nodes][ball_pivot]") {
+  // sharp is left out: its troughs' bottoms curve at half a spacing, tighter
+  // than any ball, which bridges across them (docs/meshing.md, bench/RESULTS.md)
+  for (const char* shape : {"sphere", "torus", "ellipsoid", "wave1", "wave2", "paraboloid", "saddle"}) {
+    INFO(shape);
+    const auto result = test::runPipeline(std::string(R"(pcflow: 1
+nodes:
+  s: { type: Sample, params: { shape: )") + shape + R"(, n: 15000, seed: 3 } }
+  mesh: { type: BallPivot, in: { points: s } }
+)");
+    const MeshChecks checks = checksOf(result.output("mesh", "mesh").as<Mesh>());
+    CHECK(checks.selfIntersections == 0);
+    CHECK(checks.nonManifoldEdges == 0);
+    CHECK(checks.inconsistentEdges == 0);
+    CHECK(checks.referencedVertices >= 0.99 * 15000);
+  }
+}
+
 TEST_CASE("BallPivot makes the same mesh at 1 and 2 threads", "[nodes][ball_pivot]") {
   const std::string pipeline = scaleSpacePipeline("torus", 20000, 0.002);
   std::vector<std::array<Index, 3>> one, two;
@@ -192,6 +210,7 @@ TEST_CASE("Scale-space meshing of a noisy torus: every point a vertex, manifold,
   CHECK(checks.referencedVertices >= 0.99 * 20000);
   CHECK(checks.nonManifoldEdges == 0);
   CHECK(checks.inconsistentEdges == 0);
+  CHECK(checks.selfIntersections == 0);
   // the same connectivity; to_step 0: the raw points exactly; the last step: nothing moves
   CHECK(back.triangles() == coarse.triangles());
   const auto vertices = back.vertices();
