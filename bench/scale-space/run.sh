@@ -13,7 +13,7 @@
 # (default "fig13 speed growth"), FIG13_N (default 60000), SIZES (the growth
 # spheres, default "100000 300000 1000000 3000000"; add 10000000 for 10M),
 # NOISE (the speed and growth spheres' noise sigma as a fraction of the
-# bounding-box diagonal, default 0.005), K (the peers' normal estimation and
+# bounding-box diagonal, default 0.00144: 0.5% of the unit sphere's radius), K (the peers' normal estimation and
 # orientation, default 16), BPA_RADII (Open3D's radii in spacings s of the
 # input, default "1.5 3": BallPivot's `auto`; Fig. 13 adds a row with the
 # paper's one radius, s sqrt(30/pi)), ONLY (the variants to
@@ -81,7 +81,7 @@ done
 parts="${PARTS:-fig13 speed growth}"
 fig13_n="${FIG13_N:-60000}"
 speed_n=1000000
-noisy="${NOISE:-0.005}"
+noisy="${NOISE:-0.00144}"
 sizes="${SIZES:-100000 300000 1000000 3000000}"
 if [[ "$quick" == 1 ]]; then fig13_n=10000; speed_n=100000; parts="${PARTS:-fig13 speed}"; fi
 cases=()
