@@ -52,7 +52,7 @@ class DiskBlobs final : public BlobStore {
     if (fs::exists(fs::symlink_status(path, error)) && !fs::is_regular_file(fs::symlink_status(path, error)))
       fs::remove_all(path, error);
     fs::create_directories(path.parent_path());
-    AtomicFile file(path);
+    AtomicFile file(path, SpecialTarget::replace);
     file.stream().write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
     file.commit();
   }
@@ -249,7 +249,7 @@ void DiskCache::store(const Digest& key, const CachedOutputs& outputs) const {
 
   const fs::path path = entryPath(key);
   fs::create_directories(path.parent_path());
-  AtomicFile file(path);
+  AtomicFile file(path, SpecialTarget::replace);
   std::ostream& out = file.stream();
   out.write(kMagic, sizeof kMagic);
   out.write(reinterpret_cast<const char*>(&headerSize), sizeof headerSize);

@@ -89,7 +89,7 @@ std::optional<Digest> FileDigests::of(const std::filesystem::path& file) {
 void FileDigests::save() const {
   std::lock_guard lock(mutex_);
   if (store_.empty() || !changed_) return;
-  AtomicFile out(store_);
+  AtomicFile out(store_, SpecialTarget::replace);
   for (const auto& [path, entry] : entries_)
     out.stream() << entry.digest.hex() << ' ' << entry.stat.size << ' ' << entry.stat.mtimeNanoseconds << ' '
                  << entry.stat.ctimeNanoseconds << ' ' << entry.stat.inode << ' ' << entry.hashedAtNanoseconds << ' '

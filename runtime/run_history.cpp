@@ -31,7 +31,7 @@ void saveRunHistory(const std::filesystem::path& file, const std::filesystem::pa
                      {"bytes", record.bytes},
                      {"key", record.key.hex()}});
   std::filesystem::create_directories(file.parent_path());
-  AtomicFile out(file);
+  AtomicFile out(file, SpecialTarget::replace);
   std::error_code error;
   const std::string pipeline = std::filesystem::absolute(pipelineFile, error).lexically_normal().string();
   out.stream() << nlohmann::json{{"pipeline", pipeline}, {"nodes", nodes}}.dump() << '\n';

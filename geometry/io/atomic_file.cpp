@@ -123,7 +123,8 @@ struct AtomicFile::Impl {
   }
 };
 
-AtomicFile::AtomicFile(const std::filesystem::path& requestedPath) : impl_(std::make_unique<Impl>()) {
+AtomicFile::AtomicFile(const std::filesystem::path& requestedPath, SpecialTarget special)
+    : impl_(std::make_unique<Impl>()) {
   Impl& impl = *impl_;
   std::error_code ignored;
   // A symbolic link is written through, as cp and other tools do: its
@@ -141,7 +142,8 @@ AtomicFile::AtomicFile(const std::filesystem::path& requestedPath) : impl_(std::
   // A device, a FIFO or a socket would be replaced by the rename, not
   // written (as root, /dev/null became a regular file): refused.
   const std::filesystem::file_status existing = std::filesystem::status(finalPath, ignored);
-  if (std::filesystem::exists(existing) && !std::filesystem::is_regular_file(existing))
+  if (special == SpecialTarget::refuse && std::filesystem::exists(existing) &&
+      !std::filesystem::is_regular_file(existing))
     cannotWrite(finalPath, "it is not a regular file (a device, FIFO or socket); name a file");
   const std::filesystem::path folder =
       finalPath.has_parent_path() ? finalPath.parent_path() : std::filesystem::path(".");
@@ -164,7 +166,7 @@ AtomicFile::AtomicFile(const std::filesystem::path& requestedPath) : impl_(std::
     cannotWrite(finalPath, std::strerror(error));
   }
   // An existing file keeps its permissions (a private file stays private).
-  if (std::filesystem::exists(existing)) {
+  if (std::filesystem::is_regular_file(existing)) {
     struct stat info {};
     if (::stat(finalPath.c_str(), &info) == 0) ::fchmod(impl.descriptor, info.st_mode & 07777);
   }

@@ -25,11 +25,18 @@ struct CommittedFile {
 // final name keeps whatever it held before.
 // A final name that is a symbolic link is written through: the bytes go to
 // the link's target (path() and the result name it), the link stays.
+// What to do when the final name is a device, a FIFO or a socket: refuse
+// (a user's output: renaming over /dev/null would replace the device), or
+// replace it (pcflow's own store files, where a planted FIFO must not block
+// the cache).
+enum class SpecialTarget { refuse, replace };
+
 class AtomicFile {
  public:
   // FormatError "cannot write 'PATH': ..." when the folder does not exist, is
-  // not writable, or PATH is a folder.
-  explicit AtomicFile(const std::filesystem::path& finalPath);
+  // not writable, or PATH is a folder (or, with SpecialTarget::refuse, a
+  // device, FIFO or socket).
+  explicit AtomicFile(const std::filesystem::path& finalPath, SpecialTarget special = SpecialTarget::refuse);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
