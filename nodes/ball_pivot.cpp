@@ -7,7 +7,7 @@
 #include "pcflow/geometry/bounding_box.hpp"
 #include "pcflow/geometry/meshing/ball_pivoting.hpp"
 #include "pcflow/geometry/meshing/mesh_checks.hpp"
-#include "pcflow/geometry/neighborhoods/spacing.hpp"
+#include "pcflow/geometry/normals/orientation.hpp"
 #include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/graph/table.hpp"
@@ -48,7 +48,7 @@ static NodeSpec ballPivotSpec() {
            "another point, faces the other way, or would make the mesh non-manifold. Where no ball pivots the edge "
            "stays a boundary edge. The mesh is edge-manifold and consistently oriented: no edge in more than two "
            "triangles, no duplicate, and two triangles on an edge traverse it in opposite directions. The front "
-           "is processed in a fixed order (seeds in index order), the neighbor searches in parallel: the same "
+           "is processed in a fixed order (seeds in the k-d tree's leaf order, pivots in batches applied in queue order), the searches and pivots in parallel: the same "
            "mesh at any thread count.");
 }
 
@@ -101,7 +101,7 @@ static void runBallPivot(NodeContext& context) {
     throw std::invalid_argument("the cloud has " + std::to_string(cloud.size()) +
                                 (cloud.size() == 1 ? " point" : " points") + ": a triangle needs 3");
   const std::span<const Vec3> normals = cloud.vectors("normal");
-  if (std::none_of(normals.begin(), normals.end(), [](const Vec3& n) { return n.allFinite() && n.squaredNorm() > 0; }))
+  if (std::none_of(normals.begin(), normals.end(), isUsableNormal))
     throw std::invalid_argument("no point has a usable normal (all are zero or not finite: PCAFrame's undefined "
                                 "frames, points on a line?); a triangle needs three points with normals");
   const BallPivotOptions options{.radii = ballRadii(context, cloud)};
@@ -113,13 +113,8 @@ static void runBallPivot(NodeContext& context) {
   const BallPivotMesh pivoted = ballPivot(cloud.positions(), normals, options,
                                           context.progress(ballPivotWork(cloud.size(), options)));
   if (pivoted.triangles.empty()) {
-    std::string spacing;
-    try {
-      spacing = "; the spacing is " + shortNumber(cloudSpacing(cloud));
-    } catch (const std::invalid_argument&) {
-    }
     throw std::invalid_argument("no ball of radius " + shortNumber(options.radii.back()) +
-                                " touches three points with none inside" + spacing +
+                                " touches three points with none inside" + spacingClause(cloud, "; ") +
                                 ": use larger radii (about 1.5 to 3 spacings), or auto");
   }
 

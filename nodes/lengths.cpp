@@ -28,6 +28,14 @@ static double spacingFor(const std::string& param, const std::string& written, c
   }
 }
 
+std::string spacingClause(const PointCloud& cloud, const std::string& lead) {
+  try {
+    return lead + "the spacing is " + shortNumber(cloudSpacing(cloud));
+  } catch (const std::invalid_argument&) {
+    return "";
+  }
+}
+
 double resolveLength(NodeContext& context, std::string_view name, const PointCloud& cloud,
                      const std::function<double()>& autoRule) {
   return resolveLength(context, context.length(name), name, cloud, autoRule);

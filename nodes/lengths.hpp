@@ -17,6 +17,9 @@ double resolveLength(NodeContext& context, std::string_view name, const PointClo
                      const std::function<double()>& autoRule = {});
 // A length for a message or a note: 6 significant digits ("0.00208909", "1e-300").
 std::string shortNumber(double value);
+// "the spacing is S" after `lead`, for an error about a length too small;
+// empty where the cloud's spacing is undefined (too few distinct points).
+std::string spacingClause(const PointCloud& cloud, const std::string& lead);
 // The same for a length given as a value (an item of a list parameter),
 // noted and named in errors as `name`.
 double resolveLength(NodeContext& context, const Length& length, std::string_view name, const PointCloud& cloud,

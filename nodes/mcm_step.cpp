@@ -57,14 +57,9 @@ static void runMcmStep(NodeContext& context) {
   MeanCurvatureMotion motion = meanCurvatureMotion(cloud.positions(), options, orientation,
                                                    context.progress(meanCurvatureMotionWork(cloud.size(), options)));
   if (motion.kept.size() < 3) {
-    std::string spacing;
-    try {
-      spacing = " (the spacing is " + shortNumber(cloudSpacing(cloud)) + ")";
-    } catch (const std::invalid_argument&) {
-    }
     throw std::invalid_argument("radius " + shortNumber(options.radius) + " leaves " +
                                 std::to_string(motion.kept.size()) + " of " + std::to_string(cloud.size()) +
-                                " points with 3 neighbors" + spacing + ": use a larger radius, or auto");
+                                " points with 3 neighbors" + spacingClause(cloud, "; ") + "; use a larger radius, or auto");
   }
   if (motion.removed())
     context.warn(std::to_string(motion.removed()) + " of " + std::to_string(cloud.size()) +
