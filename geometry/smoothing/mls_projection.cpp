@@ -302,7 +302,7 @@ MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& que
   // ball they lie in, says less about the surface than the point itself.
   // (theta <= 1, so the bound holds and spares the pass over the neighbors
   // where it is below 1: nearly everywhere with enough neighbors)
-  if (!(fit.heightNoiseGainBound() < 1) && !(fit.heightNoiseGain(offsets, weights) < 1)) {
+  if (!options.extrapolate && !(fit.heightNoiseGainBound() < 1) && !(fit.heightNoiseGain(offsets, weights) < 1)) {
     result.cause = MlsUndefinedCause::noNoiseReduction;
     return result;
   }
@@ -321,6 +321,13 @@ MlsPointProjection projectOffsets(std::span<const Vec3> offsets, const Vec3& que
   result.position = position;
   result.displacement = reach * move;
   result.normal = normal;
+  double weightSum = 0, squareSum = 0;
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    const double r = fit.residual(offsets[i]);
+    weightSum += weights[i];
+    squareSum += weights[i] * r * r;
+  }
+  result.residual = weightSum > 0 ? reach * std::sqrt(squareSum / weightSum) : 0;
   // a kernel narrower than the neighborhood leaves fewer neighbors carrying
   // weight than the polynomial has coefficients: a fit, but a shaky one
   const bool fewWeighted =

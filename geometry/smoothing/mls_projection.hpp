@@ -53,6 +53,10 @@ struct MlsProjectionOptions {
   // the notes' hole-filling variant. A neighborhood that has not converged
   // within them is unstable.
   int maxIterations = 20;
+  // Keep fits whose height does not reduce the noise (noNoiseReduction):
+  // the query then lies off its neighbors' footprint, where the polynomial
+  // extrapolates, which is what filling a hole from its rim asks for.
+  bool extrapolate = false;
 };
 
 // Why a projection is undefined; the point then stays where it is. The
@@ -111,6 +115,9 @@ struct MlsPointProjection {
   FitStatus status = FitStatus::undefined;
   MlsUndefinedCause cause = MlsUndefinedCause::tooFewNeighbors;  // none unless undefined
   MlsReferencePlane plane;
+  // the theta-weighted RMS distance of the neighbors from the graph of g,
+  // along n (eq. 31's residuals as lengths); 0 where undefined
+  double residual = 0;
 };
 
 // E(n, t) of step 1 for `query` and its `neighbors` (their positions),

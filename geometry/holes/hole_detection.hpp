@@ -1,0 +1,86 @@
+// Holes of a point cloud or a mesh: the boundary points, found by the
+// largest angular gap between their neighbors in the tangent plane, joined
+// into groups, one per hole; a group wider than maxHoleDiameter is an outer
+// border (a height field's rim, a scan's edge), not a hole.
+//
+//   HoleDetection found = detectHoles(points, normals, knnAll(points, {.k = 16}),
+//                                     {.maxHoleDiameter = 20 * spacing});
+//   for (const DetectedHole& hole : found.holes) if (!hole.border) fill(hole.rim);
+//
+// The angle criterion (Linsen & Prautzsch 2001; Bendels, Schnabel & Klein
+// 2006): a point inside the surface has neighbors all around it, one on a
+// boundary sees an empty sector of about 180° on the side away from the
+// surface. A group is the rim of one hole: boundary points linked where one
+// is in the other's neighbor list.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "pcflow/geometry/neighborhoods/neighbor_lists.hpp"
+#include "pcflow/geometry/progress.hpp"
+#include "pcflow/geometry/types.hpp"
+
+namespace pcflow {
+
+struct HoleDetectionOptions {
+  // A point is on a boundary when the largest angle between consecutive
+  // neighbors about it, in its tangent plane, exceeds this (radians). On the
+  // rim of a round hole of radius 3 spacings it is about 150° with 32
+  // neighbors, on a straight border 180°. A uniform random sampling has
+  // empty patches of its own: measured on 50,000 points of a sphere, 0.04%
+  // of the points pass 115° with 32 neighbors, in groups of at most 3
+  // (minPoints drops them), but 7% with 16 neighbors, in groups of up to 54:
+  // give this test 32 neighbors or more. In (0, 2π).
+  double angleThreshold = 2.0;  // about 115°
+  // Groups whose diameter (the largest distance between two of their points)
+  // is larger are borders, not holes. > 0; infinity: every group is a hole.
+  double maxHoleDiameter = std::numeric_limits<double>::infinity();
+  // Groups of fewer boundary points are dropped (their points' `boundary`
+  // cleared): a few points flagged where the sampling thins are not a hole
+  // (a hole of radius 3 spacings has about 19 on its rim). >= 1.
+  std::size_t minPoints = 6;
+};
+
+struct DetectedHole {
+  std::vector<Index> rim;  // its boundary points, by increasing index (a mesh's: in order along the loop)
+  double diameter = 0;     // the largest distance between two of them
+  bool border = false;     // diameter > maxHoleDiameter: an outer border, not a hole
+};
+
+struct HoleDetection {
+  std::vector<double> largestGap;     // per point (radians); 2π for a point with no usable neighbor
+  std::vector<std::uint8_t> boundary; // per point: 1 on a kept group
+  std::vector<int> holeId;            // per point: its group's index in `holes`, -1 for none
+  // The groups: holes first, by decreasing diameter, then borders, by
+  // decreasing diameter; ties by smallest rim index.
+  std::vector<DetectedHole> holes;
+  std::size_t holeCount() const;      // the groups that are not borders
+};
+
+// The largest angular gap about every point: its neighbors other than
+// itself (and its exact duplicates) projected on the plane orthogonal to
+// its normal, the largest angle between consecutive ones (2π with fewer
+// than 2, or where the normal is zero or not finite). Parallel, the same at
+// any thread count.
+std::vector<double> largestAngularGaps(Positions points, std::span<const Vec3> normals,
+                                       const NeighborLists& neighbors, const ProgressFn& progress = {});
+
+// Boundary points (gap > angleThreshold) joined into groups through the
+// neighbor lists (i and j linked when either lists the other). The
+// diameter of a group of m points takes O(m^2).
+// std::invalid_argument for normals or lists that do not fit the cloud, or
+// options out of range.
+HoleDetection detectHoles(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,
+                          const HoleDetectionOptions& options = {}, const ProgressFn& progress = {});
+
+// A mesh's holes: its boundary loops (boundaryLoops, geometry/meshing/
+// mesh_checks.hpp), each rim in order along its loop; largestGap is 0 for
+// every vertex but the loops' (π). angleThreshold is not used; minPoints
+// and maxHoleDiameter are.
+HoleDetection detectMeshHoles(Positions vertices, std::span<const std::array<Index, 3>> triangles,
+                              const HoleDetectionOptions& options = {});
+
+}  // namespace pcflow
