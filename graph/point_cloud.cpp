@@ -146,6 +146,20 @@ PointCloud PointCloud::selectRows(std::span<const Index> rows) const {
   return PointCloud(std::make_shared<const std::vector<Vec3>>(std::move(positions)), std::move(columns));
 }
 
+PointCloud PointCloud::withRowsAppended(std::span<const Vec3> positions) const {
+  auto all = std::make_shared<std::vector<Vec3>>(*positions_);
+  all->insert(all->end(), positions.begin(), positions.end());
+  std::vector<Column> columns;
+  for (const Column& column : columns_) {
+    const auto width = static_cast<std::size_t>(column.width());
+    ColumnValues values(column.type(), all->size() * width);  // zero-initialised
+    for (std::size_t i = 0; i < size() * width; ++i)
+      values.set(i, column.at(i / width, static_cast<int>(i % width)));
+    columns.push_back(Column::fromValues(column.name(), column.width(), std::move(values)));
+  }
+  return PointCloud(std::move(all), std::move(columns));
+}
+
 Digest PointCloud::positionsDigest() const {
   std::call_once(positionsMemo_->computed, [this] {
     Hasher hasher;

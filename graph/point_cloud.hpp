@@ -128,6 +128,9 @@ class PointCloud {
   // The cloud of rows `rows` (each < size(), in that order): positions and
   // every column, each in its own type.
   PointCloud selectRows(std::span<const Index> rows) const;
+  // This cloud's rows, then one row per position given, 0 in every column
+  // (each in its own type).
+  PointCloud withRowsAppended(std::span<const Vec3> positions) const;
 
  private:
   // What is known of the positions, shared by every cloud sharing them.

@@ -27,6 +27,8 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addWritePoints(registry);
   nodes::addWriteMesh(registry);
   nodes::addWriteTable(registry);
+  nodes::addHoleDetect(registry);
+  nodes::addMlsHoleFill(registry);
   nodes::addRender(registry);
 }
 

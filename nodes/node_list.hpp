@@ -27,6 +27,8 @@ void addSurfaceDistance(Registry& registry);
 void addWritePoints(Registry& registry);
 void addWriteMesh(Registry& registry);
 void addWriteTable(Registry& registry);
+void addHoleDetect(Registry& registry);
+void addMlsHoleFill(Registry& registry);
 void addRender(Registry& registry);
 
 }  // namespace pcflow::nodes

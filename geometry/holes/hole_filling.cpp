@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/geometry/parallel.hpp"
 #include "pcflow/geometry/random.hpp"
 #include "pcflow/geometry/smoothing/mls_projection.hpp"
@@ -126,6 +127,7 @@ AffineMap affineMap(std::span<const std::pair<double, Index>> nearest, std::span
 // One hole's ring, in local indices: positions, lists, uv, metric scale.
 struct Ring {
   std::vector<Index> global;      // local -> global, increasing
+  double spacing = 0;             // options.spacing, or the ring's own
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
   NeighborLists lists;
@@ -153,12 +155,20 @@ class HoleFiller {
     Ring ring;
     if (!collectRing(rimGlobal, ring, hole)) return;
     hole.ringPoints = ring.global.size();
+    try {
+      ring.spacing = options_.spacing > 0 ? options_.spacing : estimateSpacing(ring.positions);
+    } catch (const std::invalid_argument&) {
+      hole.problem = "its ring has too few distinct points (" + std::to_string(ring.global.size()) +
+                     ") to measure their spacing; try a larger ring_width";
+      return;
+    }
+    hole.spacing = ring.spacing;
     std::vector<Index> loop;
     if (!outerLoop(ring, loop, hole)) return;
     FloaterParameterization map;
     try {
       map = floaterParameterize(ring.positions, ring.lists, loop,
-                                {.weights = options_.weights, .boundary = FloaterBoundary::free});
+                                {.boundary = FloaterBoundary::free});
     } catch (const std::invalid_argument& e) {
       hole.problem = std::string("its ring could not be parameterized: ") + e.what();
       return;
@@ -175,13 +185,11 @@ class HoleFiller {
   }
 
  private:
-  double s() const { return options_.spacing; }
-
   // The points within ringWidth of the rim.
   bool collectRing(std::span<const Index> rimGlobal, Ring& ring, FilledHole& hole) const {
     std::vector<Index> ball;
     for (const Index r : rimGlobal) {
-      tree_.radiusUnordered(points_[r], options_.ringWidth * s(), ball);
+      tree_.radiusUnordered(points_[r], options_.ringWidth, ball);
       ring.global.insert(ring.global.end(), ball.begin(), ball.end());
     }
     std::sort(ring.global.begin(), ring.global.end());
@@ -267,7 +275,7 @@ class HoleFiller {
     const std::vector<AffineMap> maps = ringMaps(ring, ringUv);
     double finest = std::numeric_limits<double>::infinity();  // the shortest uv length of a spacing at the rim
     for (const Index r : ring.rim)
-      if (maps[r].valid) finest = std::min(finest, s() / maps[r].longest());
+      if (maps[r].valid) finest = std::min(finest, ring.spacing / maps[r].longest());
     if (!std::isfinite(finest)) {
       hole.problem = "its rim collapsed to a point in the parameterization";
       return;
@@ -291,7 +299,7 @@ class HoleFiller {
     // distance [r, 2r) from an active point through the affine map uv ->
     // surface of the active point's neighborhood, which also places it; it
     // is kept if no point lies within r of it.
-    const double r = kDiskRadius * s();
+    const double r = kDiskRadius * ring.spacing;
     Random rng(options_.seed, stream);
     std::vector<std::pair<double, Index>> nearest;
     std::vector<Index> active(ring.rim.begin(), ring.rim.end());
@@ -387,11 +395,11 @@ class HoleFiller {
     const std::size_t side = grid.side(), cells = side * side;
     auto eachCovered = [&](std::size_t i, double reach, auto&& body) {
       if (!maps[i].valid || !(maps[i].shortest() > 0)) return;
-      const long cells = long(std::ceil(reach / maps[i].shortest() / grid.cell())) + 1;
+      const long span = long(std::ceil(reach / maps[i].shortest() / grid.cell())) + 1;
       const std::size_t c0 = grid.cellOf(uv[i]);
       const long cx = long(c0 % side), cy = long(c0 / side);
-      for (long y = std::max(0L, cy - cells); y <= std::min(long(side) - 1, cy + cells); ++y)
-        for (long x = std::max(0L, cx - cells); x <= std::min(long(side) - 1, cx + cells); ++x) {
+      for (long y = std::max(0L, cy - span); y <= std::min(long(side) - 1, cy + span); ++y)
+        for (long x = std::max(0L, cx - span); x <= std::min(long(side) - 1, cx + span); ++x) {
           const std::size_t c = std::size_t(y) * side + std::size_t(x);
           if ((maps[i].jacobian * (grid.centre(c) - uv[i])).norm() <= reach) body(c);
         }
@@ -403,14 +411,14 @@ class HoleFiller {
     };
     std::vector<char> enclosed(cells, 0), room(cells, 0);  // 1: covered
     for (std::size_t i = 0; i < uv.size(); ++i) {
-      eachCovered(i, kEnclose * s(), [&](std::size_t c) { enclosed[c] = 1; });
-      eachCovered(i, kCover * s(), [&](std::size_t c) { room[c] = 1; });
+      eachCovered(i, kEnclose * ring.spacing, [&](std::size_t c) { enclosed[c] = 1; });
+      eachCovered(i, kCover * ring.spacing, [&](std::size_t c) { room[c] = 1; });
     }
     // the regions next to the rim, grown through the uncovered cells
     std::vector<char> region(cells, 0);
     std::vector<std::size_t> front, next;
     for (const Index r : ring.rim)
-      eachCovered(r, (kEnclose + 0.5) * s(), [&](std::size_t c) {
+      eachCovered(r, (kEnclose + 0.5) * ring.spacing, [&](std::size_t c) {
         if (!enclosed[c] && !region[c]) {
           region[c] = 1;
           front.push_back(c);
@@ -468,11 +476,11 @@ class HoleFiller {
 };
 
 void checkOptions(const HoleFillOptions& options) {
-  if (!(options.spacing > 0) || !std::isfinite(options.spacing))
-    throw std::invalid_argument("hole filling: the spacing must be a positive length, got " +
+  if (!(options.spacing >= 0) || !std::isfinite(options.spacing))
+    throw std::invalid_argument("hole filling: the spacing must be 0 (each ring's own) or a positive length, got " +
                                 std::to_string(options.spacing));
-  if (!(options.ringWidth >= 2) || !std::isfinite(options.ringWidth))
-    throw std::invalid_argument("hole filling: the ring width must be at least 2 spacings, got " +
+  if (!(options.ringWidth > 0) || !std::isfinite(options.ringWidth))
+    throw std::invalid_argument("hole filling: the ring width must be a positive length, got " +
                                 std::to_string(options.ringWidth));
   if (options.mlsNeighbors < 10)
     throw std::invalid_argument("hole filling: the MLS fit needs at least 10 neighbors, got " +

@@ -10,7 +10,7 @@
 // from the rim inward, every lifted sample joining the points later fits
 // use.
 //
-//   HoleFilling filled = fillHoles(points, normals, neighbors, rims, {.spacing = s});
+//   HoleFilling filled = fillHoles(points, normals, neighbors, rims, {.ringWidth = 4 * spacing});
 //   // filled.points: the new points only; filled.holes[h].problem says why hole h was not filled
 //
 // Each hole is filled from the input points alone (holes in parallel; one
@@ -31,17 +31,17 @@
 namespace pcflow {
 
 struct HoleFillOptions {
-  // The sampling's spacing s (the unit below): the side of the square each
-  // point covers, as estimateSpacing measures it. > 0.
+  // The ring parameterized around a hole: the points within this distance
+  // of its rim. > 0; 4 spacings is ample (the MLS fits reach about 3).
+  double ringWidth = 0;
+  // The new points' spacing s: the side of the square each covers (as
+  // estimateSpacing measures it). 0: each ring's own, so that a hole is
+  // filled at the density around it. >= 0.
   double spacing = 0;
-  // The ring parameterized around a hole: the points within this distance of
-  // its rim, in spacings. >= 2.
-  double ringWidth = 4;
   // The MLS fit of each new point: its `mlsNeighbors` nearest existing
   // points, Gaussian weights of width the farthest one's distance (mls_
   // projection.hpp, radius 0). >= 10 (a quadric has 6 coefficients).
   std::size_t mlsNeighbors = 24;
-  FloaterWeights weights = FloaterWeights::shapePreserving;
   // Poisson-disk sampling's attempts per active sample (Bridson 2007). >= 1.
   int attempts = 30;
   std::uint64_t seed = 0;
@@ -52,6 +52,7 @@ struct FilledHole {
   std::size_t rimPoints = 0;
   std::size_t ringPoints = 0;   // the patch parameterized: ring and rim
   double diameter = 0;          // the rim's (the largest distance between two of its points)
+  double spacing = 0;           // the new points' (HoleFillOptions::spacing)
   std::size_t added = 0;        // new points
   // the largest weighted RMS residual of a new point's MLS fit: how far its
   // neighbors lie from the bi-quadratic it was lifted to

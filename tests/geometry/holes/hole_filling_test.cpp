@@ -56,7 +56,7 @@ Filled detectAndFill(const Holed& holed, double maxDiameter, HoleFillOptions opt
     else
       for (const Index i : h.rim) border[i] = 1;
   }
-  options.spacing = f.spacing;
+  if (options.ringWidth == 0) options.ringWidth = 4 * f.spacing;
   f.filling = fillHoles(holed.points, holed.normals, lists, rims, options, border);
   return f;
 }
@@ -142,7 +142,7 @@ TEST_CASE("fillHoles says why a hole is not filled and fills the others", "[hole
   // one hole in the middle; one 7 spacings from the square's edge, whose
   // ring, 8 spacings wide, reaches it
   const Holed holed = cut(plane, {Vec3(0, 0, 0), Vec3(1 - 12 * s, 0, 0)}, 5 * s);
-  const Filled f = detectAndFill(holed, 0.5, {.ringWidth = 8});
+  const Filled f = detectAndFill(holed, 0.5, {.ringWidth = 8 * s});
   REQUIRE(f.filling.holes.size() == 2);
   std::size_t filled = 0, refused = 0;
   for (const FilledHole& hole : f.filling.holes) {
@@ -161,7 +161,7 @@ TEST_CASE("fillHoles says why a hole is not filled and fills the others", "[hole
   SECTION("too few rim points") {
     const std::vector<std::vector<Index>> rims = {{0, 1, 2}};
     const NeighborLists lists = knnAll(holed.points, {.k = 32});
-    const HoleFilling none = fillHoles(holed.points, holed.normals, lists, rims, {.spacing = s});
+    const HoleFilling none = fillHoles(holed.points, holed.normals, lists, rims, {.ringWidth = 4 * s});
     CHECK_THAT(none.holes[0].problem, Catch::Contains("3 points") && Catch::Contains("at least 6"));
     CHECK(none.points.empty());
   }
@@ -172,7 +172,7 @@ TEST_CASE("fillHoles refuses a ring that wraps around a torus's tube", "[holes]"
   const double s = estimateSpacing(torus.positions);
   const Holed holed = cut(torus, {Vec3(1.2, 0, 0)}, 0.22);
   // the ring, 30 spacings wide, goes round the tube and meets itself on the inner side
-  const Filled f = detectAndFill(holed, std::numeric_limits<double>::infinity(), {.ringWidth = 0.45 / s});
+  const Filled f = detectAndFill(holed, std::numeric_limits<double>::infinity(), {.ringWidth = 0.45});
   REQUIRE(f.filling.holes.size() == 1);
   CHECK_THAT(f.filling.holes[0].problem, Catch::Contains("not a disc"));
   CHECK(f.filling.points.empty());

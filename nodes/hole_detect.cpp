@@ -1,0 +1,120 @@
+// HoleDetect: the holes of a cloud (boundary points by the largest angular
+// gap of their neighbors, joined into rims) or of a mesh (its boundary
+// loops); rims wider than max_hole_diameter are borders, not holes.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "pcflow/geometry/holes/hole_detection.hpp"
+#include "pcflow/geometry/render/mesh.hpp"
+#include "pcflow/graph/mesh.hpp"
+#include "pcflow/graph/neighbors.hpp"
+#include "pcflow/graph/point_cloud.hpp"
+#include "pcflow/graph/table.hpp"
+#include "pcflow/nodes/cloud_measures.hpp"
+#include "pcflow/nodes/lengths.hpp"
+#include "pcflow/nodes/neighbor_check.hpp"
+#include "pcflow/nodes/node_list.hpp"
+
+namespace pcflow::nodes {
+
+// auto max_hole_diameter: a third of the bounding-box diagonal
+constexpr double kAutoDiameterShare = 1.0 / 3;
+
+static NodeSpec holeDetectSpec() {
+  return NodeSpec("HoleDetect", "Holes of a cloud (boundary points by the largest angular gap of their neighbors) or "
+                                "of a mesh (its boundary loops), each rim a group; an outer border is not a hole")
+      .category("holes")
+      .version(1)
+      .input("points", typeOf<PointCloud>(),
+             {.needs = {"normal"}, .optional = true, .doc = "with `normal` (any signs), and `neighbors` built on it"})
+      .input("neighbors", typeOf<Neighbors>(),
+             {.optional = true, .doc = "built on `points`: KNN with k = 32 or more (see the doc below)"})
+      .input("mesh", typeOf<Mesh>(),
+             {.optional = true, .doc = "instead of `points`: a mesh, whose boundary loops are the rims"})
+      .output("points", typeOf<PointCloud>(),
+              {.adds = {"boundary", "hole_id", "normal"},
+               .passes = "points",
+               .doc = "the points (a mesh's vertices, with its vertex columns and area-weighted `normal` where it "
+                      "has none), `boundary` 1 on every rim and border, `hole_id` the hole's number (1, 2, ...; "
+                      "0 off the holes and on borders)"})
+      .output("holes", typeOf<Table>(),
+              {.doc = "one row per rim: hole (its `hole_id`, 0 for a border), kind (hole or border), points, "
+                      "diameter (the largest distance between two of its points); holes first, widest first"})
+      .param(Param::real("angle").def(115.0).min(1).max(359).doc(
+          "degrees: a point is on a boundary when its neighbors leave an empty sector wider than this about it, "
+          "in its tangent plane (a border point sees about 180°)"))
+      .param(Param::length("max_hole_diameter").def("auto").above(0).allowAuto("a third of the bounding-box diagonal")
+                 .doc("rims wider than this are borders (an open surface's outer edge, a scan's silhouette), not holes"))
+      .param(Param::integer("min_points").def(6).min(1).max(1000000).doc(
+          "rims of fewer boundary points are dropped: a few points where the sampling thins are not a hole"))
+      .doc("Points: the neighbors of each point other than itself, projected on the plane orthogonal to its "
+           "normal, sorted by angle; the point is on a boundary when the largest angle between consecutive ones "
+           "exceeds `angle` (Linsen & Prautzsch 2001; Bendels et al. 2006). Boundary points that list one another "
+           "are one rim. A random sampling has empty sectors of its own: on 50,000 random points of a sphere, "
+           "0.04% pass 115° with 32 neighbors, in groups of at most 3 (min_points drops them), but 7% with 16 "
+           "neighbors, in groups of up to 54: give this node KNN k = 32. Mesh: each boundary loop is a rim, in "
+           "order along it; `angle` is not used. The same result at any thread count.");
+}
+
+static Table holesTable(const HoleDetection& found) {
+  Table table({"hole", "kind", "points", "diameter"});
+  int id = 0;
+  for (const DetectedHole& hole : found.holes)
+    table.addRow({hole.border ? 0.0 : double(++id), std::string(hole.border ? "border" : "hole"),
+                  double(hole.rim.size()), hole.diameter});
+  return table;
+}
+
+static void runHoleDetect(NodeContext& context) {
+  const bool meshWired = context.has("mesh");
+  if (meshWired == context.has("points"))
+    throw std::invalid_argument(meshWired ? "wire `points` or `mesh`, not both"
+                                          : "nothing to look at: wire `points` (with `neighbors`) or `mesh`");
+  if (meshWired && context.has("neighbors"))
+    throw std::invalid_argument("`neighbors` goes with `points`; a mesh's rims are its boundary loops");
+  PointCloud cloud;
+  std::vector<std::array<Index, 3>> triangles;
+  if (meshWired) {
+    const Mesh& mesh = context.in<Mesh>("mesh");
+    triangles = mesh.triangles();
+    cloud = PointCloud(mesh.vertices());
+    for (const Column& column : mesh.vertexColumns()) cloud = cloud.with(column);
+    if (!cloud.has("normal")) cloud = cloud.with(Column::vectors("normal", meshVertexNormals(cloud.positions(), triangles)));
+  } else {
+    if (!context.has("neighbors"))
+      throw std::invalid_argument("`points` needs its `neighbors` (KNN k = 32 on the same cloud)");
+    cloud = context.in<PointCloud>("points");
+  }
+  if (cloud.size() < 3)
+    throw std::invalid_argument("the cloud has " + std::to_string(cloud.size()) +
+                                (cloud.size() == 1 ? " point" : " points") + ": a hole needs a surface around it");
+  HoleDetectionOptions options;
+  options.angleThreshold = context.real("angle") * std::numbers::pi / 180;
+  options.maxHoleDiameter =
+      resolveLength(context, "max_hole_diameter", cloud, [&] { return kAutoDiameterShare * cloudDiagonal(cloud); });
+  options.minPoints = context.count("min_points");
+  const HoleDetection found =
+      meshWired ? detectMeshHoles(cloud.positions(), triangles, options)
+                : detectHoles(cloud.positions(), cloud.vectors("normal"), neighborsOf(context, cloud), options,
+                              context.progress(cloud.size()));
+
+  std::vector<std::int32_t> holeId(cloud.size(), 0);
+  int id = 0;
+  for (const DetectedHole& hole : found.holes) {
+    ++id;
+    if (hole.border) continue;
+    for (const Index i : hole.rim) holeId[i] = id;
+  }
+  const std::size_t holes = found.holeCount(), borders = found.holes.size() - holes;
+  context.note("holes", std::to_string(holes));
+  context.note("borders", std::to_string(borders));
+  context.set("points", cloud.with(Column::typed("boundary", 1, found.boundary))
+                            .with(Column::typed("hole_id", 1, std::move(holeId))));
+  context.set("holes", holesTable(found));
+}
+
+void addHoleDetect(Registry& registry) { registry.add(holeDetectSpec(), runHoleDetect); }
+
+}  // namespace pcflow::nodes
