@@ -40,7 +40,7 @@ const char* categoryTitle(const std::string& category) {
   static const std::map<std::string, const char*> titles = {
       {"sources", "Sources"},         {"attributes", "Attributes and perturbations"},
       {"neighborhoods", "Neighborhoods"}, {"frames", "Frames and normals"}, {"curvature", "Curvature"},
-      {"smoothing", "Smoothing and denoising"},
+      {"smoothing", "Smoothing and denoising"}, {"holes", "Hole filling"},
       {"evaluation", "Evaluation"},   {"sinks", "Sinks"},                 {"other", "Other"}};
   auto found = titles.find(category);
   return found == titles.end() ? "Other" : found->second;
@@ -159,7 +159,7 @@ std::string describeText(const NodeSpec& spec) {
 std::string nodeReferenceMarkdown(const Registry& registry) {
   std::map<std::string, std::vector<const NodeSpec*>> byCategory;
   const std::vector<std::string> order = {"sources", "attributes", "neighborhoods", "frames",
-                                          "curvature", "smoothing", "evaluation", "sinks", "other"};
+                                          "curvature", "smoothing", "holes", "evaluation", "sinks", "other"};
   for (const auto& name : registry.typeNames()) {
     const NodeSpec& spec = registry.find(name)->spec;
     const bool known = std::find(order.begin(), order.end(), spec.categoryName()) != order.end();

@@ -9,6 +9,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addReadPoints(registry);
   nodes::addReadMesh(registry);
   nodes::addAttachColumns(registry);
+  nodes::addCrop(registry);
   nodes::addSample(registry);
   nodes::addAddNoise(registry);
   nodes::addKnn(registry);
@@ -22,6 +23,7 @@ void registerBuiltinNodes(Registry& registry) {
   nodes::addMcmStep(registry);
   nodes::addBackTrack(registry);
   nodes::addBallPivot(registry);
+  nodes::addFloaterParam(registry);
   nodes::addCompare(registry);
   nodes::addSurfaceDistance(registry);
   nodes::addWritePoints(registry);
