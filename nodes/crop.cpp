@@ -17,8 +17,7 @@ static NodeSpec cropSpec() {
       .version(1)
       .input("points", typeOf<PointCloud>())
       .output("points", typeOf<PointCloud>(),
-              {.adds = {"origin", "boundary"},
-               .doc = "the points inside, in the input's order, every column kept; `origin` the input row (or the "
+              {.doc = "the points inside, in the input's order, every column kept; `origin` the input row (or the "
                       "input's own `origin`); `boundary` (u8, only when `rim` > 0) 1 within `rim` of the region's "
                       "border"})
       .param(Param::choice("shape", {"ball", "box"}).def("ball").doc(
@@ -30,6 +29,18 @@ static NodeSpec cropSpec() {
       .param(Param::length("rim").def("0").min(0).doc(
           "> 0: flag the kept points within this distance of the region's border in a `boundary` column (the "
           "border of a patch cut from a surface); 0: no column"))
+      // `boundary` only with a rim
+      .probeColumns("points",
+                    [](const ParamValues& params, const std::optional<std::vector<std::string>>& passed)
+                        -> std::optional<std::vector<std::string>> {
+                      if (!passed) return std::nullopt;
+                      std::vector<std::string> columns = *passed;
+                      std::vector<std::string> added{"origin"};
+                      if (std::get<Length>(params.at("rim")).value > 0) added.push_back("boundary");
+                      for (const std::string& name : added)
+                        if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
+                      return columns;
+                    })
       .doc("A point on the border is inside. An empty selection is an error naming the region and the cloud's "
            "bounding box.");
 }

@@ -1,5 +1,6 @@
 #include "pcflow/geometry/holes/floater_parameterization.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>

@@ -8,6 +8,7 @@
 #include <complex>
 #include <numbers>
 
+#include "pcflow/graph/pipeline.hpp"
 #include "pcflow/graph/point_cloud.hpp"
 #include "pcflow/graph/table.hpp"
 #include "pcflow/runtime/runtime.hpp"

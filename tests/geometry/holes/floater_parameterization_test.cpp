@@ -219,27 +219,40 @@ TEST_CASE("floaterParameterize: uniform weights on a grid are its Tutte embeddin
 
 TEST_CASE("floaterParameterize: a spherical cap maps with no flips and a stretch near 1", "[floater]") {
   // A 30° cap: a smooth disc map of it cannot be an isometry (Gaussian
-  // curvature 1), but a near-conformal one has scale factors varying by about
-  // 1/cos²(15°) = 1.072 from centre to rim, whose normalised L2 stretch is at
-  // most (1 + 1.072²) / (2 · 1.072) = 1.0024 (Kantorovich); Floater's maps
-  // are not conformal, and the local triangles add their own anisotropy:
-  // allow 1.02.
+  // curvature 1). A conformal one (stereographic) has scale factors varying by
+  // ρ = 1/cos²(15°) = 1.072 from centre to rim; its normalised L2 stretch
+  // squared is (Σ σ⁻² A)(Σ σ² A) / (Σ A)², which Kantorovich's inequality
+  // bounds by (1 + ρ²)² / (4ρ²): a stretch of at most (1 + ρ²) / (2ρ) = 1.0024.
+  // Weights that reproduce planes (shape-preserving, harmonic) and LSCM stay
+  // near-conformal on a surface this gently curved: the same bound. Uniform
+  // and inverse-distance weights ignore the geometry (no linear precision):
+  // their stretch is the sampling's irregularity, larger than the others'.
   const Patch cap = sphericalCap(kPi / 6, 48, 300);
   const NeighborLists neighbors = knnAll(cap.points, {.k = 12});
-  for (FloaterWeights weights : {FloaterWeights::uniform, FloaterWeights::inverseDistance,
-                                 FloaterWeights::shapePreserving, FloaterWeights::harmonic}) {
+  const double rho = 1 / std::pow(std::cos(kPi / 12), 2), bound = (1 + rho * rho) / (2 * rho);
+  double geometric = 0;
+  for (FloaterWeights weights : {FloaterWeights::shapePreserving, FloaterWeights::harmonic}) {
     INFO("weights " << int(weights));
     const FloaterParameterization result = floaterParameterize(cap.points, neighbors, cap.loop, {.weights = weights});
     INFO("stretch " << result.stretch << ", triangles " << result.triangles.size());
     CHECK(result.flippedTriangles == 0);
     CHECK(result.stretch >= 1);
-    CHECK(result.stretch < 1.02);
+    CHECK(result.stretch < bound);
+    geometric = std::max(geometric, result.stretch);
+  }
+  for (FloaterWeights weights : {FloaterWeights::uniform, FloaterWeights::inverseDistance}) {
+    INFO("weights " << int(weights));
+    const FloaterParameterization result = floaterParameterize(cap.points, neighbors, cap.loop, {.weights = weights});
+    INFO("stretch " << result.stretch);
+    CHECK(result.flippedTriangles == 0);
+    CHECK(result.stretch > geometric);
   }
   const FloaterParameterization lscm =
       floaterParameterize(cap.points, neighbors, cap.loop, {.boundary = FloaterBoundary::free});
   INFO("LSCM stretch " << lscm.stretch);
   CHECK(lscm.flippedTriangles == 0);
-  CHECK(lscm.stretch < 1.02);
+  CHECK(lscm.stretch >= 1);
+  CHECK(lscm.stretch < bound);
 }
 
 TEST_CASE("floaterParameterize: LSCM reproduces a planar patch up to a similarity", "[floater]") {
