@@ -41,8 +41,10 @@ static NodeSpec cropSpec() {
                         if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
                       return columns;
                     })
-      .doc("A point on the border is inside. An empty selection is an error naming the region and the cloud's "
-           "bounding box.");
+      .doc("A point on the border is inside; an empty selection is an error. The rim is a band `rim` deep, as "
+           "thick as the sampling makes it: FloaterParam puts every point of its outer loop on the circle, so a "
+           "band more than one point deep folds the triangles between its points there (a real hole's rim, from "
+           "HoleDetect, is one point deep).");
 }
 
 static Vec3 vec3Param(NodeContext& context, std::string_view name) {

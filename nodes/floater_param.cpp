@@ -51,7 +51,9 @@ static NodeSpec floaterParamSpec() {
           "two loop points pinned (the first, at (0, 0), and the farthest from it, at (its distance, 0)); "
           "`weights` is then unused"))
       .doc("The outer loop is ordered by angle about its centroid in the patch's PCA plane, so it must be "
-           "star-shaped there (a rim seen along the patch's mean normal). Each point's tangent plane is the PCA "
+           "star-shaped there (a rim seen along the patch's mean normal), and should be one point deep: every "
+           "point of it goes on the circle, so the triangles between the points of a deeper band fold there "
+           "(counted in flipped_triangles; Crop's rim band in the picture shows it). Each point's tangent plane is the PCA "
            "plane of it and its neighbors; its star, the Delaunay neighbors in that plane, gives the "
            "shape-preserving and harmonic weights and the triangles the distortion is measured on (each triangle "
            "once). The interior is one sparse LU solve, the weights are computed in parallel: the same `uv` at any "

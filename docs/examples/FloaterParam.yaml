@@ -10,11 +10,11 @@ nodes:
   patch:
     type: Crop
     in: { points: wave }
-    params: { shape: box, min: [-0.5, -0.5, -1], max: [0.5, 0.5, 1], rim: 0.7 spacing }
+    params: { shape: box, min: [-0.5, -0.5, -1], max: [0.5, 0.5, 1], rim: 1 spacing }
   knn:
     type: KNN
     in: { points: patch }
-    params: { k: 12 }
+    params: { k: 24 }
   param:
     type: FloaterParam
     in: { points: patch, neighbors: knn }
