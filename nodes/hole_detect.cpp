@@ -45,6 +45,9 @@ static NodeSpec holeDetectSpec() {
       .param(Param::real("angle").def(115.0).min(1).max(359).doc(
           "degrees: a point is on a boundary when its neighbors leave an empty sector wider than this about it, "
           "in its tangent plane (a border point sees about 180°)"))
+      .param(Param::real("weak_angle").def(110.0).min(1).max(359).doc(
+          "degrees: a point whose empty sector is wider than this is on a boundary too when it is linked to one "
+          "wider than `angle` (hysteresis: rims stay whole); at most `angle`"))
       .param(Param::length("max_hole_diameter").def("auto").above(0).allowAuto("a third of the bounding-box diagonal")
                  .doc("rims wider than this are borders (an open surface's outer edge, a scan's silhouette), not holes"))
       .param(Param::integer("min_points").def(6).min(1).max(1000000).doc(
@@ -52,9 +55,12 @@ static NodeSpec holeDetectSpec() {
       .doc("Points: the neighbors of each point other than itself, projected on the plane orthogonal to its "
            "normal, sorted by angle; the point is on a boundary when the largest angle between consecutive ones "
            "exceeds `angle` (Linsen & Prautzsch 2001; Bendels et al. 2006). Boundary points that list one another "
-           "are one rim. A random sampling has empty sectors of its own: on 50,000 random points of a sphere, "
-           "0.04% pass 115° with 32 neighbors, in groups of at most 3 (min_points drops them), but 7% with 16 "
-           "neighbors, in groups of up to 54: give this node KNN k = 32. Mesh: each boundary loop is a rim, in "
+           "are one rim. A random sampling has empty sectors of its own: on 50,000 random points of a sphere with "
+           "five holes of radius 3, 6 and 10 spacings, the defaults with 32 neighbors find the five (the smallest "
+           "rim of 12 points) and groups of at most 4 points where the sampling thins, which `min_points` drops; "
+           "16 neighbors flag 7% of the points: give this node KNN k = 32. A rim of a round "
+           "hole of radius R sees 2 acos(ρ / 2R) with neighbors within ρ: 116° for R = 3 spacings and k = 32, so "
+           "smaller holes need a smaller `weak_angle`, or fewer neighbors. Mesh: each boundary loop is a rim, in "
            "order along it; `angle` is not used. The same result at any thread count.");
 }
 
@@ -92,6 +98,10 @@ static void runHoleDetect(NodeContext& context) {
                                 (cloud.size() == 1 ? " point" : " points") + ": a hole needs a surface around it");
   HoleDetectionOptions options;
   options.angleThreshold = context.real("angle") * std::numbers::pi / 180;
+  if (context.real("weak_angle") > context.real("angle"))
+    throw std::invalid_argument("weak_angle " + shortNumber(context.real("weak_angle")) + " is larger than angle " +
+                                shortNumber(context.real("angle")) + ": it must be at most that");
+  options.weakAngleThreshold = context.real("weak_angle") * std::numbers::pi / 180;
   options.maxHoleDiameter =
       resolveLength(context, "max_hole_diameter", cloud, [&] { return kAutoDiameterShare * cloudDiagonal(cloud); });
   options.minPoints = context.count("min_points");

@@ -23,6 +23,9 @@ void checkOptions(const HoleDetectionOptions& options) {
   if (!(options.maxHoleDiameter > 0))
     throw std::invalid_argument("hole detection: the largest hole diameter must be positive, got " +
                                 std::to_string(options.maxHoleDiameter));
+  if (!(options.weakAngleThreshold >= 0 && options.weakAngleThreshold <= options.angleThreshold))
+    throw std::invalid_argument("hole detection: the weak angle threshold must be in [0, the angle threshold], got " +
+                                std::to_string(options.weakAngleThreshold));
   if (options.minPoints < 1) throw std::invalid_argument("hole detection: a group needs at least 1 point");
 }
 
@@ -111,19 +114,24 @@ HoleDetection detectHoles(Positions points, std::span<const Vec3> normals, const
   // the smaller index is the root, so the groups do not depend on the order
   std::vector<Index> parent(n);
   std::iota(parent.begin(), parent.end(), Index(0));
-  auto onBoundary = [&](Index i) { return gaps[i] > options.angleThreshold; };
+  const double weak = options.weakAngleThreshold > 0 ? options.weakAngleThreshold : options.angleThreshold;
+  auto candidate = [&](Index i) { return gaps[i] > weak; };
   for (Index i = 0; i < n; ++i) {
-    if (!onBoundary(i)) continue;
+    if (!candidate(i)) continue;
     for (const Index j : neighbors.of(i)) {
-      if (j == i || !onBoundary(j)) continue;
+      if (j == i || !candidate(j)) continue;
       const Index a = findRoot(parent, i), b = findRoot(parent, j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
   }
+  // a group of candidates is kept when one of them passes the strong threshold
+  std::vector<char> strong(n, 0);
+  for (Index i = 0; i < n; ++i)
+    if (gaps[i] > options.angleThreshold) strong[findRoot(parent, i)] = 1;
   std::vector<int> groupOf(n, -1);
   std::vector<DetectedHole> groups;
   for (Index i = 0; i < n; ++i) {
-    if (!onBoundary(i)) continue;
+    if (!candidate(i) || !strong[findRoot(parent, i)]) continue;
     const Index root = findRoot(parent, i);
     if (groupOf[root] < 0) {
       groupOf[root] = int(groups.size());

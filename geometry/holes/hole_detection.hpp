@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -27,14 +28,22 @@ namespace pcflow {
 
 struct HoleDetectionOptions {
   // A point is on a boundary when the largest angle between consecutive
-  // neighbors about it, in its tangent plane, exceeds this (radians). On the
-  // rim of a round hole of radius 3 spacings it is about 150° with 32
-  // neighbors, on a straight border 180°. A uniform random sampling has
-  // empty patches of its own: measured on 50,000 points of a sphere, 0.04%
-  // of the points pass 115° with 32 neighbors, in groups of at most 3
-  // (minPoints drops them), but 7% with 16 neighbors, in groups of up to 54:
-  // give this test 32 neighbors or more. In (0, 2π).
-  double angleThreshold = 2.0;  // about 115°
+  // neighbors about it, in its tangent plane, exceeds this (radians), or
+  // exceeds weakAngleThreshold and is linked to such a point (hysteresis,
+  // as Canny's edges: a rim stays whole where the hole bends it). On a
+  // straight border the gap is 180°; on the rim of a round hole of radius R
+  // seen by neighbors within rho, 2 acos(rho / 2R): 116° for R = 3 spacings
+  // and 32 neighbors (rho = 3.2 spacings). A uniform random sampling has
+  // empty patches of its own. Measured on 50,000 random points of a sphere
+  // with five holes of radius 3, 6 or 10 spacings and 32 neighbors, these
+  // defaults find the five, the smallest rim of 12 points, and 13 or 14
+  // other groups of at most 4 points (voids of the sampling, which
+  // minPoints drops); 115° alone leaves groups of 3 but breaks rims of
+  // radius 3, 130° misses them, and 16 neighbors flag 7% of the points.
+  // In (0, 2π).
+  double angleThreshold = 115 * std::numbers::pi / 180;
+  // In (0, angleThreshold]; 0: angleThreshold (no hysteresis).
+  double weakAngleThreshold = 110 * std::numbers::pi / 180;
   // Groups whose diameter (the largest distance between two of their points)
   // is larger are borders, not holes. > 0; infinity: every group is a hole.
   double maxHoleDiameter = std::numeric_limits<double>::infinity();
@@ -68,9 +77,10 @@ struct HoleDetection {
 std::vector<double> largestAngularGaps(Positions points, std::span<const Vec3> normals,
                                        const NeighborLists& neighbors, const ProgressFn& progress = {});
 
-// Boundary points (gap > angleThreshold) joined into groups through the
-// neighbor lists (i and j linked when either lists the other). The
-// diameter of a group of m points takes O(m^2).
+// Boundary points (gap > angleThreshold, or > weakAngleThreshold and
+// linked to such a point) joined into groups through the neighbor lists (i
+// and j linked when either lists the other). The diameter of a group of m
+// points takes O(m^2).
 // std::invalid_argument for normals or lists that do not fit the cloud, or
 // options out of range.
 HoleDetection detectHoles(Positions points, std::span<const Vec3> normals, const NeighborLists& neighbors,

@@ -23,6 +23,10 @@ using Vec2 = Eigen::Vector2d;
 // packs about 0.65 / r^2 points per unit area, so r = 0.8 s gives the
 // density 1 / s^2 of a cloud of spacing s.
 constexpr double kDiskRadius = 0.8;
+// A new point's least distance to the ring's points, in spacings: a little
+// more than to other new points, so that the voids a random sampling has
+// next to the rim stay as they are rather than take a point outside the hole.
+constexpr double kRingGap = 1.0;
 // Cover radii of a ring point on the surface, in spacings (see holeRegion),
 // and the growth from the one to the other, in grid cells (of about 0.35
 // spacings where the uv map is finest).
@@ -299,7 +303,7 @@ class HoleFiller {
     // distance [r, 2r) from an active point through the affine map uv ->
     // surface of the active point's neighborhood, which also places it; it
     // is kept if no point lies within r of it.
-    const double r = kDiskRadius * ring.spacing;
+    const double r = kDiskRadius * ring.spacing, ringGap = kRingGap * ring.spacing;
     Random rng(options_.seed, stream);
     std::vector<std::pair<double, Index>> nearest;
     std::vector<Index> active(ring.rim.begin(), ring.rim.end());
@@ -317,7 +321,10 @@ class HoleFiller {
         if (!inHole(x)) continue;
         const Vec3 at = map.origin + map.jacobian * (x - uv[a]);
         bool free = true;
-        grid.near(x, 1.5 * r / shortest, [&](Index p) { free = free && (position[p] - at).squaredNorm() >= r * r; });
+        grid.near(x, 1.5 * ringGap / shortest, [&](Index p) {
+          const double gap = p < ringCount ? ringGap : r;
+          free = free && (position[p] - at).squaredNorm() >= gap * gap;
+        });
         if (!free) continue;
         const Index id = Index(uv.size());
         uv.push_back(x);
@@ -327,10 +334,7 @@ class HoleFiller {
       }
     }
     const std::size_t sampled = uv.size() - ringCount;
-    if (sampled == 0) {
-      hole.problem = "nothing to fill: the rim encloses no gap wider than the spacing";
-      return;
-    }
+    if (sampled == 0) return;  // nothing to fill: a gap no wider than the spacing
     // from the rim inward: by distance to the nearest rim point
     std::vector<double> depth(sampled, std::numeric_limits<double>::infinity());
     for (std::size_t k = 0; k < sampled; ++k)

@@ -76,7 +76,8 @@ struct HoleFilling {
 // ring that is not a disc (its outer edge in several pieces: a handle, a
 // tunnel, or another border in reach), a ring reaching a point of `stop`
 // (nonzero: a border's points; empty: none), a hole that is not enclosed in
-// uv (its empty region reaches the disc's edge), no room for a new point.
+// uv (its empty region joins the ring's outside). A rim that encloses no
+// room for a point (a void of a random sampling) adds none, with no problem.
 // normals: unit or zero, oriented; the new normals follow them.
 // std::invalid_argument for sizes that do not fit, an index out of range,
 // a non-finite point, or options out of range.

@@ -32,3 +32,16 @@ awk -v n=25 'BEGIN {
     print 3, a, a + n + 1, a + n
   }
 }' > wave-hole.off
+# torus-holes.xyz: 8000 points of a torus (seed 11) without three balls, of
+# radius 0.2, 0.15 and 0.12 (about 5, 4 and 3 spacings): the holes
+# pipelines/fill-holes.yaml fills by default.
+cat > "$tmp/torus8k.yaml" <<YAML
+pcflow: 1
+nodes:
+  torus: { type: Sample, params: { shape: torus, n: 8000, seed: 11 } }
+  save: { type: WritePoints, in: { points: torus }, params: { path: "$tmp/torus8k.xyz" } }
+YAML
+../../../build/pcflow run "$tmp/torus8k.yaml" --no-cache --progress none -q
+awk 'function out(x, y, z, cx, cy, cz, r) { return (x - cx)^2 + (y - cy)^2 + (z - cz)^2 < r * r }
+  !(out($1, $2, $3, 1.35, 0, 0, 0.2) || out($1, $2, $3, 0, 1, 0.35, 0.15) || out($1, $2, $3, -0.65, 0, 0, 0.12)) {
+    printf "%.6f %.6f %.6f\n", $1, $2, $3 }' "$tmp/torus8k.xyz" > torus-holes.xyz

@@ -169,7 +169,6 @@ TEST_CASE("fillHoles says why a hole is not filled and fills the others", "[hole
 
 TEST_CASE("fillHoles refuses a ring that wraps around a torus's tube", "[holes]") {
   const SampledShape torus = sampleShape({.shape = Shape::torus, .count = 40000, .seed = 4, .minorRadius = 0.2});
-  const double s = estimateSpacing(torus.positions);
   const Holed holed = cut(torus, {Vec3(1.2, 0, 0)}, 0.22);
   // the ring, 30 spacings wide, goes round the tube and meets itself on the inner side
   const Filled f = detectAndFill(holed, std::numeric_limits<double>::infinity(), {.ringWidth = 0.45});
