@@ -32,8 +32,10 @@
 //          hole balls grown by s (a reconstruction: Open3D's Poisson);
 // then prints, over the filled points: filled; rms and max distance to the
 // true surface (exact, distancesToShape, with --shape in case.json; else to
-// the plane of the nearest removed point, fitted by PCA to its 10 nearest
-// points of holed + removed); coverage (the fraction of removed points with
+// the plane of the nearest point of holed + removed, inside a hole a removed
+// one, fitted by PCA to its 10 nearest points of holed + removed); rms_inside
+// and filled_inside (the same over the filled points not polluting: within
+// 0.5 s of a hole ball); coverage (the fraction of removed points with
 // a filled point within 1.5 s); pollution (filled points more than 0.5 s
 // outside every hole ball); nn_mean (mean distance of a filled point to its
 // nearest other point of holed + filled, in s) and nn_cv (their coefficient
@@ -92,7 +94,8 @@ struct Hole {
   double radius;
 };
 
-// Distance of every point to its nearest other point.
+// Distance of each query to its nearest point of `points` (the nearest other
+// point, at a positive distance, when the queries are among the points).
 std::vector<double> nearestDistances(Positions points, Positions queries, bool queriesInPoints) {
   const KdTree tree(points);
   std::vector<double> result(queries.size());
@@ -277,19 +280,20 @@ std::vector<Vec3> filledPoints(const fs::path& output, const std::string& rule, 
   return filled;
 }
 
-// Distance of each filled point to the plane of its nearest removed point,
-// fitted by PCA to that point's kPlaneNeighbors nearest points of the truth.
+// Distance of each filled point to the plane of its nearest truth point
+// (holed + removed: inside a hole, a removed point), fitted by PCA to that
+// point's kPlaneNeighbors nearest truth points.
 std::vector<double> distancesToLocalPlanes(Positions filled, Positions removed, Positions holed) {
   std::vector<Vec3> truth(holed.begin(), holed.end());
   truth.insert(truth.end(), removed.begin(), removed.end());
-  const KdTree truthTree(truth), removedTree(removed);
+  const KdTree tree(truth);
   std::vector<Index> index;
   std::vector<double> squared;
   std::vector<double> result(filled.size());
   for (std::size_t i = 0; i < filled.size(); ++i) {
-    removedTree.knn(filled[i], 1, index, squared);
-    const Vec3 r = removed[index.at(0)];
-    truthTree.knn(r, kPlaneNeighbors, index, squared);
+    tree.knn(filled[i], 1, index, squared);
+    const Vec3 r = truth[index.at(0)];
+    tree.knn(r, kPlaneNeighbors, index, squared);
     PlaneFit fit;
     fit.init(r);
     for (const Index j : index) fit.add(truth[j], 1.0);
@@ -314,7 +318,7 @@ int score(const bench::HarnessArgs& args) {
   const std::vector<Vec3> filled = filledPoints(output, args.option("rule", ""), info, holes, holed);
   nlohmann::json line = {{"filled", filled.size()}};
   if (filled.empty()) {
-    line.update({{"rms", nullptr}, {"max", nullptr}, {"coverage", 0.0}, {"pollution", 0},
+    line.update({{"rms", nullptr}, {"max", nullptr}, {"rms_inside", nullptr}, {"filled_inside", 0}, {"coverage", 0.0}, {"pollution", 0},
                  {"nn_mean", nullptr}, {"nn_cv", nullptr}, {"cv_ratio", nullptr}});
     std::cout << line.dump() << std::endl;
     return 0;
@@ -322,25 +326,33 @@ int score(const bench::HarnessArgs& args) {
   const std::vector<double> distances =
       info.at("shape").is_null() ? distancesToLocalPlanes(filled, removed, holed)
                                  : distancesToShape({.shape = parseShape(info["shape"].get<std::string>())}, filled);
-  double sum = 0, max = 0;
-  std::size_t finite = 0;
-  for (const double d : distances)
-    if (std::isfinite(d)) sum += d * d, max = std::max(max, d), ++finite;
-
+  auto outside = [&](const Vec3& p) {
+    return std::all_of(holes.begin(), holes.end(),
+                       [&](const Hole& h) { return (p - h.centre).norm() - h.radius > kPollutionMargin * s; });
+  };
+  double sum = 0, sumInside = 0, max = 0;
+  std::size_t finite = 0, finiteInside = 0;
+  for (std::size_t i = 0; i < filled.size(); ++i) {
+    const double d = distances[i];
+    if (!std::isfinite(d)) continue;
+    sum += d * d, max = std::max(max, d), ++finite;
+    if (!outside(filled[i])) sumInside += d * d, ++finiteInside;
+  }
+  auto rootMean = [](double squares, std::size_t count) {
+    return finiteOrNull(count ? std::sqrt(squares / static_cast<double>(count)) : std::nan(""));
+  };
   const std::vector<double> toFilled = nearestDistances(filled, removed, false);
   const auto covered = static_cast<std::size_t>(
       std::count_if(toFilled.begin(), toFilled.end(), [&](double d) { return d <= kCoverageRadius * s; }));
-  const auto polluting = std::count_if(filled.begin(), filled.end(), [&](const Vec3& p) {
-    return std::all_of(holes.begin(), holes.end(),
-                       [&](const Hole& h) { return (p - h.centre).norm() - h.radius > kPollutionMargin * s; });
-  });
+  const auto polluting = std::count_if(filled.begin(), filled.end(), outside);
   std::vector<Vec3> result(holed);
   result.insert(result.end(), filled.begin(), filled.end());
   const MeanCv nn = meanCv(nearestDistances(result, filled, true));
 
-  line.update({{"rms", finiteOrNull(finite ? std::sqrt(sum / static_cast<double>(finite)) : std::nan(""))},
+  line.update({{"rms", rootMean(sum, finite)},
                {"max", finiteOrNull(finite ? max : std::nan(""))},
-               {"rms_spacings", finiteOrNull(finite ? std::sqrt(sum / static_cast<double>(finite)) / s : std::nan(""))},
+               {"rms_inside", rootMean(sumInside, finiteInside)},
+               {"filled_inside", finiteInside},
                {"coverage", removed.empty() ? 1.0 : static_cast<double>(covered) / static_cast<double>(removed.size())},
                {"pollution", polluting},
                {"nn_mean", finiteOrNull(nn.mean / s)},

@@ -51,26 +51,30 @@ def case_order(cases):
 
 
 def cells(r):
-    """filled, RMS, max, coverage, pollution, CV ratio, nn mean, seconds"""
+    """filled (in the holes), RMS, RMS in the holes, max, coverage, pollution, CV ratio, nn mean, seconds"""
     if r is None:
-        return ["–"] * 8
+        return ["–"] * 9
     if r.get("unavailable"):
-        return ["not available"] + ["–"] * 7
+        return ["not available"] + ["–"] * 8
     if r.get("failed"):
-        return ["failed"] + ["–"] * 7
+        return ["failed"] + ["–"] * 8
     s = r["case"]["spacing"]
-    rms = None if r["rms"] is None else r["rms"] / s
-    mx = None if r["max"] is None else r["max"] / s
-    return [f"{r['filled']:,}", fmt(rms), fmt(mx), f"{r['coverage'] * 100:.1f}%", f"{r['pollution']:,}",
+
+    def spacings(key):
+        return None if r[key] is None else r[key] / s
+    return [f"{r['filled']:,} ({r['filled_inside']:,})", fmt(spacings("rms")), fmt(spacings("rms_inside")),
+            fmt(spacings("max")), f"{r['coverage'] * 100:.1f}%", f"{r['pollution']:,}",
             fmt(r["cv_ratio"]), fmt(r["nn_mean"]), f"{r['wall_seconds']:.1f}"]
 
 
 def full_table(cases):
-    out = ["**Hole filling per case: filled points; RMS and max distance to the true surface (in spacings s); "
-           "coverage (target ≥ 98%); pollution (target 0); CV ratio of the nearest-neighbour distances "
-           f"(target ≤ {CV_RATIO_TARGET}); their mean (in s); wall seconds**", "",
-           row(["case", "method", "filled", "RMS/s", "max/s", "coverage", "pollution", "CV ratio", "nn/s", "s"]),
-           "|---" * 10 + "|"]
+    out = ["**Hole filling per case: filled points (those in the holes); RMS distance to the true surface of all "
+           "of them and of those in the holes, max distance (in spacings s); coverage (target ≥ 98%); pollution "
+           f"(target 0); CV ratio of the nearest-neighbour distances (target ≤ {CV_RATIO_TARGET}); their mean "
+           "(in s); wall seconds**", "",
+           row(["case", "method", "filled (in holes)", "RMS/s", "in-hole RMS/s", "max/s", "coverage", "pollution",
+                "CV ratio", "nn/s", "s"]),
+           "|---" * 11 + "|"]
     for s in case_order(cases):
         by = cases[s]
         first = next(iter(by.values()))

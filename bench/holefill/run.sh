@@ -6,7 +6,7 @@
 # Poisson reconstruction (depth 8), every method's new points scored by one
 # tool, hole_bench (README.md here says the rules and the columns).
 #
-#   bash bench/holefill/run.sh                    # every case (about 15 minutes on 2 cores)
+#   bash bench/holefill/run.sh                    # every case (7 minutes on the shared 2-core box, peers only)
 #   ONLY=pcflow APPEND=1 bash bench/holefill/run.sh   # pcflow's rows again, added to the results
 #
 # Env: BUILD (pcflow's build folder, default build, configured here with
@@ -120,7 +120,7 @@ method() {
   fi
   if wall=$("$@") && [[ -f "$result" ]] && scored=$("$hole_bench" score "$result" "$case" --rule "$rule"); then
     local run='{}'
-    [[ -s "$line" ]] && run=$(tail -1 "$line")
+    [[ -s "$line" ]] && run=$(tail -1 "$line" | jq -c . 2>/dev/null || echo '{}')  # pcflow prints no JSON line
     jq -c --argjson h "$head" --argjson run "$run" --arg name "$name" --arg load "$load" --argjson wall "$wall" \
       --arg rule "$rule" '$h + {method: $name, rule: $rule, load: $load, wall_seconds: $wall} + . + {run: $run}' \
       <<<"$scored" | tee -a "$results" >&2
