@@ -3,43 +3,52 @@
 // score any method's filled points against that surface with one set of rules.
 //
 //   hole_bench cut TRUTH DIR --radius R --holes K [--shape NAME] [--seed S]
-//   hole_bench score OUTPUT DIR --rule flag|far|mesh
+//   hole_bench score OUTPUT DIR --rule flag|upsampled|samples
+//
+// Every length is in pcflow's spacing s of TRUTH (estimateSpacing,
+// geometry/neighborhoods/spacing.hpp: the side of the square each point
+// covers, sqrt(area / n); about twice the mean nearest-neighbour distance on
+// a uniform random sampling), the unit of pcflow's `N spacing` lengths.
 //
 // cut: TRUTH is a point file (a Sample shape's PLY with its `normal`, or the
-// bunny's .xyz). s is its mean nearest-neighbour distance. K centres are
-// chosen on the surface: TRUTH's points in a fixed pseudo-random order
-// (mix64(seed ^ i)), each accepted when its ball of radius (R + 3) s is
-// disc-like (every truth point in it within half that radius of their PCA
-// plane: one sheet, not two), lies inside a height field's square, or, with
-// no --shape, above the lowest 10% of the cloud in y (the bunny's base, where
-// the scanned model has holes of its own), and its centre is at least
-// 3 R s + 6 s from every centre accepted before. K = 1 takes the first centre
-// of the K = 5 sequence. Removes every point within R s of a centre. Writes
-// into DIR: holed.ply (x y z, with nx ny nz when TRUTH has normals: pcflow's
-// input), holed.bin and holed.normals.bin (the peers', point_files.hpp),
-// removed.bin, and case.json; prints case.json: spacing (s), nn_cv (the
-// coefficient of variation of TRUTH's nearest-neighbour distances), density
-// (points per unit area of a uniform random sampling whose mean
-// nearest-neighbour distance is s: 1 / (2 s)^2), points, removed, shape,
-// normals, holes [{centre, radius}].
+// bunny's .xyz). K centres are chosen on the surface: TRUTH's points in a
+// fixed pseudo-random order (mix64(seed ^ i)), each accepted when its ball of
+// radius (R + 3) s is disc-like (every truth point in it within half that
+// radius of their PCA plane: one sheet, not two), lies inside a height
+// field's square, or, with no --shape, above the lowest 10% of the cloud in y
+// (the bunny's base, where the scanned model has holes of its own), and its
+// centre is at least 3 R s + 6 s from every centre accepted before. K = 1
+// takes the first centre of the K = 5 sequence. Removes every point within
+// R s of a centre. Writes into DIR: holed.ply (x y z, with nx ny nz when
+// TRUTH has normals: pcflow's input), holed.bin and holed.normals.bin (the
+// peers', point_files.hpp), removed.bin, and case.json; prints case.json:
+// spacing (s), nn_mean (the mean nearest-neighbour distance of TRUTH, in s),
+// nn_cv (their coefficient of variation), density (points per unit area,
+// 1 / s^2), points, removed, shape, normals, holes [{centre, radius}].
 //
-// score: the filled points of OUTPUT by one rule,
-//   flag   OUTPUT's rows whose `filled` column is 1 (pcflow's MLSHoleFill);
-//   far    OUTPUT's points farther than 0.5 s from every point of holed.bin
-//          (an upsampler's output: PCL's MLS; OUTPUT may be a .bin);
-//   mesh   OUTPUT's triangles sampled uniformly at `density` (area times
-//          points per area, pcflow's sampleMesh, seed 1), kept inside the
-//          hole balls grown by s (a reconstruction: Open3D's Poisson);
-// then prints, over the filled points: filled; rms and max distance to the
-// true surface (exact, distancesToShape, with --shape in case.json; else to
-// the plane of the nearest point of holed + removed, inside a hole a removed
-// one, fitted by PCA to its 10 nearest points of holed + removed); rms_inside
-// and filled_inside (the same over the filled points not polluting: within
-// 0.5 s of a hole ball); coverage (the fraction of removed points with
-// a filled point within 1.5 s); pollution (filled points more than 0.5 s
-// outside every hole ball); nn_mean (mean distance of a filled point to its
-// nearest other point of holed + filled, in s) and nn_cv (their coefficient
-// of variation) and cv_ratio (nn_cv / case.json's nn_cv).
+// score: a method's filled points and its polluting points by one rule, with
+// "the balls" the hole balls grown by 0.5 s:
+//   flag       filled: OUTPUT's rows whose `filled` column is 1 (pcflow's
+//              MLSHoleFill) inside the balls; polluting: those outside.
+//              The cloud after filling: OUTPUT.
+//   upsampled  filled: OUTPUT's points inside the balls (PCL's MLS, which
+//              rewrites the whole cloud; OUTPUT may be a .bin); polluting:
+//              its new points (farther than 0.5 s from every point of
+//              holed.bin) outside the balls. The cloud after filling: OUTPUT.
+//   samples    filled: OUTPUT's points inside the balls (samples of a
+//              reconstruction: Open3D's Poisson mesh, Poisson-disk sampled
+//              near the holes by peers/open3d_poisson_fill.py); polluting:
+//              none by construction (null). The cloud after filling: holed +
+//              filled.
+// then prints: filled; rms and max distance of the filled points to the true
+// surface (exact, distancesToShape, with --shape in case.json; else to the
+// plane of the nearest point of holed + removed, inside a hole a removed
+// one, fitted by PCA to its 10 nearest points of holed + removed); coverage
+// (the fraction of removed points with a filled point within 1.5 s);
+// pollution and pollution_rms (the polluting points, and their RMS distance);
+// nn_mean (mean distance of a filled point to its nearest other point of the
+// cloud after filling, in s), nn_cv (their coefficient of variation),
+// nn_ratio and cv_ratio (over case.json's nn_mean and nn_cv).
 // Errors: a message on stderr and exit status 2.
 #include <algorithm>
 #include <cmath>
@@ -56,12 +65,11 @@
 #include "../common/harness_args.hpp"
 #include "../common/point_files.hpp"
 #include "pcflow/geometry/fits/plane_fit.hpp"
-#include "pcflow/geometry/io/mesh_file.hpp"
 #include "pcflow/geometry/io/read_points.hpp"
 #include "pcflow/geometry/io/write_points.hpp"
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/geometry/random.hpp"
-#include "pcflow/geometry/sampling/mesh_sampling.hpp"
 #include "pcflow/geometry/sampling/shape_distance.hpp"
 
 using namespace pcflow;
@@ -73,15 +81,14 @@ namespace {
 
 const char* const kUsage =
     "usage: hole_bench cut TRUTH DIR --radius R --holes K [--shape NAME] [--seed S]\n"
-    "       hole_bench score OUTPUT DIR --rule flag|far|mesh\n";
+    "       hole_bench score OUTPUT DIR --rule flag|upsampled|samples\n";
 
 constexpr double kCandidateMargin = 3;     // spacings beyond the hole that must be one sheet (and inside the patch)
 constexpr double kSeparationMargin = 6;    // spacings between hole balls beyond 3 R
 constexpr double kBaseFraction = 0.1;      // no --shape: no centre in the lowest 10% in y
 constexpr double kCoverageRadius = 1.5;    // spacings
-constexpr double kPollutionMargin = 0.5;   // spacings outside every ball
+constexpr double kBallGrowth = 0.5;        // spacings: filled points inside the balls grown by this, polluting outside
 constexpr double kFarFromInput = 0.5;      // spacings: an upsampler's new point
-constexpr double kMeshBallGrowth = 1;      // spacings: Poisson's samples kept in the balls grown by this
 constexpr std::size_t kPlaneNeighbors = 10;
 
 bool isHeightField(Shape shape) {
@@ -145,7 +152,7 @@ int cut(const bench::HarnessArgs& args) {
   const bool withNormals = normalColumn != nullptr && normalColumn->width == 3;
 
   const MeanCv nn = meanCv(nearestDistances(points, points, true));
-  const double s = nn.mean, radius = radiusSpacings * s, reach = radius + kCandidateMargin * s;
+  const double s = estimateSpacing(points), radius = radiusSpacings * s, reach = radius + kCandidateMargin * s;
 
   double minY = points[0].y(), maxY = points[0].y();
   for (const Vec3& p : points) minY = std::min(minY, p.y()), maxY = std::max(maxY, p.y());
@@ -215,8 +222,9 @@ int cut(const bench::HarnessArgs& args) {
   writePoints(view, dir / "holed.ply");
 
   nlohmann::json line = {{"spacing", s},
+                         {"nn_mean", nn.mean / s},
                          {"nn_cv", nn.cv},
-                         {"density", 1 / (4 * s * s)},
+                         {"density", 1 / (s * s)},
                          {"points", points.size()},
                          {"removed", removed.size()},
                          {"shape", analytic ? nlohmann::json(shapeName) : nlohmann::json()},
@@ -234,50 +242,45 @@ std::vector<Vec3> readAnyPoints(const fs::path& file) {
   return readPoints(file).positions;
 }
 
-// The filled points of OUTPUT by `rule` (see the top of this file).
-std::vector<Vec3> filledPoints(const fs::path& output, const std::string& rule, const nlohmann::json& info,
-                               const std::vector<Hole>& holes, Positions holed) {
-  const double s = info.at("spacing").get<double>();
-  std::vector<Vec3> filled;
+// A method's points, sorted by `rule` (see the top of this file).
+struct Fill {
+  std::vector<Vec3> filled;          // inside the hole balls grown by kBallGrowth
+  std::vector<Vec3> polluting;       // outside them
+  bool pollutionDefined = true;      // false for `samples`: kept inside the balls by construction
+  std::vector<Vec3> cloud;           // the cloud after filling (filled among its points)
+};
+
+Fill sortPoints(const fs::path& output, const std::string& rule, double s, const std::vector<Hole>& holes,
+                Positions holed) {
+  auto inBalls = [&](const Vec3& p) {
+    return std::any_of(holes.begin(), holes.end(),
+                       [&](const Hole& h) { return (p - h.centre).norm() <= h.radius + kBallGrowth * s; });
+  };
+  Fill fill;
   if (rule == "flag") {
     const PointTable table = readPoints(output);
     const ColumnData* flag = table.find("filled");
     if (flag == nullptr || flag->width != 1) throw std::invalid_argument("'" + output.string() + "' has no `filled` column");
+    fill.cloud = table.positions;
     for (std::size_t i = 0; i < table.positions.size(); ++i)
-      if (flag->values.at(i) == 1) filled.push_back(table.positions[i]);
-  } else if (rule == "far") {
-    const std::vector<Vec3> out = readAnyPoints(output);
-    const std::vector<double> d = nearestDistances(holed, out, false);
-    for (std::size_t i = 0; i < out.size(); ++i)
-      if (d[i] > kFarFromInput * s) filled.push_back(out[i]);
-  } else if (rule == "mesh") {
-    const TriangleMesh mesh = triangulate(readPoints(output));
-    const double grown = kMeshBallGrowth * s;
-    std::vector<std::array<Index, 3>> near;
-    double area = 0;
-    for (const auto& t : mesh.triangles) {
-      const Vec3& a = mesh.vertices[t[0]];
-      const Vec3& b = mesh.vertices[t[1]];
-      const Vec3& c = mesh.vertices[t[2]];
-      const Vec3 centroid = (a + b + c) / 3;
-      const double extent = std::max({(a - centroid).norm(), (b - centroid).norm(), (c - centroid).norm()});
-      if (std::any_of(holes.begin(), holes.end(), [&](const Hole& h) {
-            return (centroid - h.centre).norm() <= h.radius + grown + extent;
-          })) {
-        near.push_back(t);
-        area += 0.5 * (b - a).cross(c - a).norm();
-      }
+      if (flag->values.at(i) == 1) (inBalls(table.positions[i]) ? fill.filled : fill.polluting).push_back(table.positions[i]);
+  } else if (rule == "upsampled") {
+    fill.cloud = readAnyPoints(output);
+    const std::vector<double> d = nearestDistances(holed, fill.cloud, false);
+    for (std::size_t i = 0; i < fill.cloud.size(); ++i) {
+      if (inBalls(fill.cloud[i])) fill.filled.push_back(fill.cloud[i]);
+      else if (d[i] > kFarFromInput * s) fill.polluting.push_back(fill.cloud[i]);
     }
-    const auto count = static_cast<std::size_t>(std::llround(area * info.at("density").get<double>()));
-    if (near.empty() || count == 0) return filled;
-    const SampledMesh samples = sampleMesh(mesh.vertices, near, {.count = count, .seed = 1});
-    for (const Vec3& p : samples.positions)
-      if (std::any_of(holes.begin(), holes.end(), [&](const Hole& h) { return (p - h.centre).norm() <= h.radius + grown; }))
-        filled.push_back(p);
+  } else if (rule == "samples") {
+    for (const Vec3& p : readAnyPoints(output))
+      if (inBalls(p)) fill.filled.push_back(p);
+    fill.pollutionDefined = false;
+    fill.cloud.assign(holed.begin(), holed.end());
+    fill.cloud.insert(fill.cloud.end(), fill.filled.begin(), fill.filled.end());
   } else {
-    throw std::invalid_argument("--rule must be flag, far or mesh, not '" + rule + "'");
+    throw std::invalid_argument("--rule must be flag, upsampled or samples, not '" + rule + "'");
   }
-  return filled;
+  return fill;
 }
 
 // Distance of each filled point to the plane of its nearest truth point
@@ -315,49 +318,44 @@ int score(const bench::HarnessArgs& args) {
     holes.push_back({Vec3(h["centre"][0], h["centre"][1], h["centre"][2]), h["radius"].get<double>()});
   const std::vector<Vec3> holed = readBin(dir / "holed.bin"), removed = readBin(dir / "removed.bin");
 
-  const std::vector<Vec3> filled = filledPoints(output, args.option("rule", ""), info, holes, holed);
-  nlohmann::json line = {{"filled", filled.size()}};
-  if (filled.empty()) {
-    line.update({{"rms", nullptr}, {"max", nullptr}, {"rms_inside", nullptr}, {"filled_inside", 0}, {"coverage", 0.0}, {"pollution", 0},
-                 {"nn_mean", nullptr}, {"nn_cv", nullptr}, {"cv_ratio", nullptr}});
-    std::cout << line.dump() << std::endl;
-    return 0;
-  }
-  const std::vector<double> distances =
-      info.at("shape").is_null() ? distancesToLocalPlanes(filled, removed, holed)
-                                 : distancesToShape({.shape = parseShape(info["shape"].get<std::string>())}, filled);
-  auto outside = [&](const Vec3& p) {
-    return std::all_of(holes.begin(), holes.end(),
-                       [&](const Hole& h) { return (p - h.centre).norm() - h.radius > kPollutionMargin * s; });
+  const Fill fill = sortPoints(output, args.option("rule", ""), s, holes, holed);
+  const std::vector<Vec3>& filled = fill.filled;
+  // RMS and max distance to the true surface
+  auto distances = [&](Positions points) {
+    return info.at("shape").is_null() ? distancesToLocalPlanes(points, removed, holed)
+                                      : distancesToShape({.shape = parseShape(info["shape"].get<std::string>())}, points);
   };
-  double sum = 0, sumInside = 0, max = 0;
-  std::size_t finite = 0, finiteInside = 0;
-  for (std::size_t i = 0; i < filled.size(); ++i) {
-    const double d = distances[i];
-    if (!std::isfinite(d)) continue;
-    sum += d * d, max = std::max(max, d), ++finite;
-    if (!outside(filled[i])) sumInside += d * d, ++finiteInside;
-  }
-  auto rootMean = [](double squares, std::size_t count) {
-    return finiteOrNull(count ? std::sqrt(squares / static_cast<double>(count)) : std::nan(""));
+  struct RmsMax {
+    nlohmann::json rms, max;
   };
-  const std::vector<double> toFilled = nearestDistances(filled, removed, false);
+  auto rmsMax = [&](Positions points) {
+    double sum = 0, max = 0;
+    std::size_t finite = 0;
+    for (const double d : distances(points))
+      if (std::isfinite(d)) sum += d * d, max = std::max(max, d), ++finite;
+    if (finite == 0) return RmsMax{};
+    return RmsMax{std::sqrt(sum / static_cast<double>(finite)), max};
+  };
+  const RmsMax inHoles = rmsMax(filled), polluting = rmsMax(fill.polluting);
+
+  const std::vector<double> toFilled = filled.empty() ? std::vector<double>(removed.size(), std::nan(""))
+                                                      : nearestDistances(filled, removed, false);
   const auto covered = static_cast<std::size_t>(
       std::count_if(toFilled.begin(), toFilled.end(), [&](double d) { return d <= kCoverageRadius * s; }));
-  const auto polluting = std::count_if(filled.begin(), filled.end(), outside);
-  std::vector<Vec3> result(holed);
-  result.insert(result.end(), filled.begin(), filled.end());
-  const MeanCv nn = meanCv(nearestDistances(result, filled, true));
+  const MeanCv nn = filled.empty() ? MeanCv{std::nan(""), std::nan("")}
+                                   : meanCv(nearestDistances(fill.cloud, filled, true));
 
-  line.update({{"rms", rootMean(sum, finite)},
-               {"max", finiteOrNull(finite ? max : std::nan(""))},
-               {"rms_inside", rootMean(sumInside, finiteInside)},
-               {"filled_inside", finiteInside},
-               {"coverage", removed.empty() ? 1.0 : static_cast<double>(covered) / static_cast<double>(removed.size())},
-               {"pollution", polluting},
-               {"nn_mean", finiteOrNull(nn.mean / s)},
-               {"nn_cv", finiteOrNull(nn.cv)},
-               {"cv_ratio", finiteOrNull(nn.cv / info.at("nn_cv").get<double>())}});
+  const nlohmann::json line = {
+      {"filled", filled.size()},
+      {"rms", inHoles.rms},
+      {"max", inHoles.max},
+      {"coverage", removed.empty() ? 1.0 : static_cast<double>(covered) / static_cast<double>(removed.size())},
+      {"pollution", fill.pollutionDefined ? nlohmann::json(fill.polluting.size()) : nlohmann::json()},
+      {"pollution_rms", polluting.rms},
+      {"nn_mean", finiteOrNull(nn.mean / s)},
+      {"nn_cv", finiteOrNull(nn.cv)},
+      {"nn_ratio", finiteOrNull(nn.mean / s / info.at("nn_mean").get<double>())},
+      {"cv_ratio", finiteOrNull(nn.cv / info.at("nn_cv").get<double>())}};
   std::cout << line.dump() << std::endl;
   return 0;
 }

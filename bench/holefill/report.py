@@ -14,7 +14,7 @@ METHODS = [  # (record name, row title)
     ("pcflow", "pcflow fill-holes.yaml"),
     ("pcl-mls-random", "PCL MLS RANDOM_UNIFORM_DENSITY"),
     ("pcl-mls-voxel", "PCL MLS VOXEL_GRID_DILATION"),
-    ("open3d-poisson", "Open3D Poisson depth 8"),
+    ("open3d-poisson", "Open3D Poisson depth 8, Poisson-disk resampled"),
 ]
 SHAPES = ("sphere", "torus", "wave2", "bunny")
 COVERAGE_TARGET, CV_RATIO_TARGET = 0.98, 1.2
@@ -51,45 +51,47 @@ def case_order(cases):
 
 
 def cells(r):
-    """filled (in the holes), RMS, RMS in the holes, max, coverage, pollution, CV ratio, nn mean, seconds"""
+    """filled (in the balls), RMS, max, coverage, pollution, CV ratio, nn ratio, seconds"""
     if r is None:
-        return ["–"] * 9
+        return ["–"] * 8
     if r.get("unavailable"):
-        return ["not available"] + ["–"] * 8
+        return ["not available"] + ["–"] * 7
     if r.get("failed"):
-        return ["failed"] + ["–"] * 8
+        return ["failed"] + ["–"] * 7
     s = r["case"]["spacing"]
 
     def spacings(key):
         return None if r[key] is None else r[key] / s
-    return [f"{r['filled']:,} ({r['filled_inside']:,})", fmt(spacings("rms")), fmt(spacings("rms_inside")),
-            fmt(spacings("max")), f"{r['coverage'] * 100:.1f}%", f"{r['pollution']:,}",
-            fmt(r["cv_ratio"]), fmt(r["nn_mean"]), f"{r['wall_seconds']:.1f}"]
+    pollution = "n/a" if r["pollution"] is None else f"{r['pollution']:,}"
+    return [f"{r['filled']:,}", fmt(spacings("rms")), fmt(spacings("max")), f"{r['coverage'] * 100:.1f}%",
+            pollution, fmt(r["cv_ratio"]), fmt(r["nn_ratio"]), f"{r['wall_seconds']:.1f}"]
 
 
 def full_table(cases):
-    out = ["**Hole filling per case: filled points (those in the holes); RMS distance to the true surface of all "
-           "of them and of those in the holes, max distance (in spacings s); coverage (target ≥ 98%); pollution "
-           f"(target 0); CV ratio of the nearest-neighbour distances (target ≤ {CV_RATIO_TARGET}); their mean "
-           "(in s); wall seconds**", "",
-           row(["case", "method", "filled (in holes)", "RMS/s", "in-hole RMS/s", "max/s", "coverage", "pollution",
-                "CV ratio", "nn/s", "s"]),
+    out = ["**Hole filling per case, every length in pcflow's spacing s (estimateSpacing) of the truth: filled "
+           "points (inside the hole balls grown by 0.5 s); their RMS and max distance to the true surface (in s); "
+           "coverage (target ≥ 98%); pollution (new points outside the grown balls, target 0); CV ratio of the "
+           f"filled points' nearest-neighbour distances (target ≤ {CV_RATIO_TARGET}); their mean over the truth's; "
+           "wall seconds**", "",
+           row(["case", "s", "method", "filled", "RMS/s", "max/s", "coverage", "pollution", "CV ratio", "nn ratio",
+                "seconds"]),
            "|---" * 11 + "|"]
     for s in case_order(cases):
         by = cases[s]
         first = next(iter(by.values()))
         label = f"{first['shape']} {first['case']['points']:,}, {first['hole_count']} × r {first['radius_spacings']:g}s"
+        spacing = f"{first['case']['spacing']:.4g}"
         for name, title in METHODS:
             if name in by:
-                out.append(row([label, title] + cells(by[name])))
-                label = ""
+                out.append(row([label, spacing, title] + cells(by[name])))
+                label = spacing = ""
     out.append("")
     return out
 
 
 def targets(cases):
     present = [m for m in METHODS if any(m[0] in by for by in cases.values())]
-    out = ["**Targets met, cases per method (of those it ran): coverage ≥ 98%, pollution 0, "
+    out = ["**Targets met, cases per method (of those it ran): coverage ≥ 98%, pollution 0 (n/a for Poisson), "
            f"CV ratio ≤ {CV_RATIO_TARGET}; median RMS/s over the cases**", "",
            row(["method", "cases", "coverage", "pollution", "CV ratio", "median RMS/s", "total s"]),
            "|---" * 7 + "|"]
@@ -102,7 +104,7 @@ def targets(cases):
         median = rms[len(rms) // 2] if rms else None
         out.append(row([title, str(len(rs)),
                         str(sum(r["coverage"] >= COVERAGE_TARGET for r in rs)),
-                        str(sum(r["pollution"] == 0 for r in rs)),
+                        "n/a" if all(r["pollution"] is None for r in rs) else str(sum(r["pollution"] == 0 for r in rs)),
                         str(sum(r["cv_ratio"] is not None and r["cv_ratio"] <= CV_RATIO_TARGET for r in rs)),
                         fmt(median), f"{sum(r['wall_seconds'] for r in rs):.0f}"]))
     out.append("")

@@ -3,10 +3,12 @@
 # out of Sample's sphere, torus and wave2 and out of the bunny (100k points),
 # filled by pcflow's pipelines/fill-holes.yaml, by PCL's MovingLeastSquares
 # upsampling (RANDOM_UNIFORM_DENSITY, VOXEL_GRID_DILATION) and by Open3D's
-# Poisson reconstruction (depth 8), every method's new points scored by one
-# tool, hole_bench (README.md here says the rules and the columns).
+# Poisson reconstruction (depth 8) Poisson-disk resampled near the holes,
+# every method's new points scored by one tool, hole_bench (README.md here
+# says the rules and the columns). Every length is in pcflow's spacing s
+# (estimateSpacing) of the case's truth.
 #
-#   bash bench/holefill/run.sh                    # every case (7 minutes on the shared 2-core box, peers only)
+#   bash bench/holefill/run.sh                    # every case (about 10 minutes on the shared 2-core box, peers only)
 #   ONLY=pcflow APPEND=1 bash bench/holefill/run.sh   # pcflow's rows again, added to the results
 #
 # Env: BUILD (pcflow's build folder, default build, configured here with
@@ -19,8 +21,9 @@
 # RADII (hole radii in spacings, default "3 6 10"), HOLES (holes per case,
 # default "1 5"), THREADS (default 2; every method pinned to cores
 # 0..THREADS-1 with taskset), MLS_RADIUS (PCL's search radius in spacings,
-# default 4), MLS_VOXEL (VOXEL_GRID_DILATION's voxel in spacings, default 2),
-# MLS_DILATION (its dilation iterations, default 2), K (Open3D's normal
+# default 3), MLS_VOXEL (VOXEL_GRID_DILATION's voxel in spacings, default 2),
+# MLS_DILATION (its dilation iterations, default auto: ceil(R / MLS_VOXEL),
+# enough to reach a hole's centre), K (Open3D's normal
 # estimation and orientation where the truth has no normals, default 16),
 # TIMEOUT (seconds per method run, default 600).
 # Installs the peers from Debian when missing (libpcl-dev, python3-open3d:
@@ -41,9 +44,9 @@ k="${K:-16}"
 radii="${RADII:-3 6 10}"
 hole_counts="${HOLES:-1 5}"
 shapes="${SHAPES:-sphere torus wave2 bunny}"
-mls_radius="${MLS_RADIUS:-4}"
+mls_radius="${MLS_RADIUS:-3}"
 mls_voxel="${MLS_VOXEL:-2}"
-mls_dilation="${MLS_DILATION:-2}"
+mls_dilation="${MLS_DILATION:-auto}"
 time_limit="${TIMEOUT:-600}"
 bunny="$root/../shared/data/bunny100k.xyz"
 fill_pipeline="$root/pipelines/fill-holes.yaml"
@@ -70,7 +73,7 @@ cmake --build "$peers" -j2 >&2
 pcflow_cli="${PCFLOW:-$build/pcflow}"
 hole_bench="$build/bench/holefill/hole_bench"
 pcl_mls="$peers/pcl_mls_upsample"
-open3d=("$python" "$root/bench/scale-space/peers/open3d_mesh.py")
+open3d=("$python" "$root/bench/holefill/peers/open3d_poisson_fill.py")
 [[ -f "$fill_pipeline" ]] || say "no pipelines/fill-holes.yaml yet: pcflow's rows are recorded as not available"
 
 # ---- runs ----------------------------------------------------------------
@@ -101,7 +104,8 @@ run_pcl() {
 run_poisson() {
   local normals=(--estimate-normals "$k")
   [[ -f "$case/holed.normals.bin" ]] && normals=(--normals "$case/holed.normals.bin")
-  timed "$line" "${open3d[@]}" poisson "$case/holed.bin" --out "$result" "${normals[@]}" --depth 8 --threads "$t"
+  timed "$line" "${open3d[@]}" "$case/holed.bin" --case "$case/case.json" --out "$result" "${normals[@]}" \
+    --depth 8 --threads "$t" --seed 1
 }
 
 # method NAME RULE EXT RUNNER ARGS...: run, score with hole_bench's RULE, record
@@ -151,12 +155,14 @@ for shape in $shapes; do
       head=$(jq -c --arg set "$set" --arg shape "$shape" --argjson holes "$holes" --argjson r "$radius" \
                '{set: $set, shape: $shape, radius_spacings: $r, hole_count: $holes,
                  case: (. | del(.holes)), holes: .holes}' <<<"$info")
-      # PCL's point density: the points the holed cloud has, away from the holes, within its search radius
-      density=$(awk -v r="$mls_radius" 'BEGIN { printf "%d", 3.14159265358979 * r * r / 4 + 0.5 }')
+      # PCL's point density: the points the holed cloud has, away from the holes, within its search radius (1 / s^2 per area)
+      density=$(awk -v r="$mls_radius" 'BEGIN { printf "%d", 3.14159265358979 * r * r + 0.5 }')
+      dilation="$mls_dilation"
+      [[ "$dilation" == auto ]] && dilation=$(awk -v r="$radius" -v v="$mls_voxel" 'BEGIN { d = r / v; printf "%d", d == int(d) ? d : int(d) + 1 }')
       method pcflow flag ply run_pcflow
-      method pcl-mls-random far bin run_pcl random --density "$density"
-      method pcl-mls-voxel far bin run_pcl voxel --voxel "$(scaled "$mls_voxel" "$spacing")" --dilation "$mls_dilation"
-      method open3d-poisson mesh ply run_poisson
+      method pcl-mls-random upsampled bin run_pcl random --density "$density"
+      method pcl-mls-voxel upsampled bin run_pcl voxel --voxel "$(scaled "$mls_voxel" "$spacing")" --dilation "$dilation"
+      method open3d-poisson samples bin run_poisson
     done
   done
 done
