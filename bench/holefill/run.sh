@@ -8,7 +8,7 @@
 # says the rules and the columns). Every length is in pcflow's spacing s
 # (estimateSpacing) of the case's truth.
 #
-#   bash bench/holefill/run.sh                    # every case (about 10 minutes on the shared 2-core box, peers only)
+#   bash bench/holefill/run.sh                    # every case (6 minutes on the shared 2-core box, peers only)
 #   ONLY=pcflow APPEND=1 bash bench/holefill/run.sh   # pcflow's rows again, added to the results
 #
 # Env: BUILD (pcflow's build folder, default build, configured here with
