@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pcflow/geometry/holes/hole_detection.hpp"
+#include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/render/mesh.hpp"
 #include "pcflow/graph/mesh.hpp"
 #include "pcflow/graph/neighbors.hpp"
@@ -36,9 +37,9 @@ static NodeSpec holeDetectSpec() {
       .output("points", typeOf<PointCloud>(),
               {.adds = {"boundary", "hole_id", "normal"},
                .passes = "points",
-               .doc = "the points (a mesh's vertices, with its vertex columns and area-weighted `normal` where it "
-                      "has none), `boundary` 1 on every rim and border, `hole_id` the hole's number (1, 2, ...; "
-                      "0 off the holes and on borders)"})
+               .doc = "the points (a mesh's vertices of some triangle, with its vertex columns and area-weighted "
+                      "`normal` where it has none), `boundary` 1 on every rim and border, `hole_id` the hole's "
+                      "number (1, 2, ...; 0 off the holes and on borders)"})
       .output("holes", typeOf<Table>(),
               {.doc = "one row per rim: hole (its `hole_id`, 0 for a border), kind (hole or border), points, "
                       "diameter (the largest distance between two of its points); holes first, widest first"})
@@ -87,6 +88,21 @@ static void runHoleDetect(NodeContext& context) {
     triangles = mesh.triangles();
     cloud = PointCloud(mesh.vertices());
     for (const Column& column : mesh.vertexColumns()) cloud = cloud.with(column);
+    // vertices of no triangle are not on the surface: they would sit in its holes
+    std::vector<Index> used, renumber(cloud.size(), KdTree::noIndex);
+    for (const auto& triangle : triangles)
+      for (const Index v : triangle) renumber[v] = 0;
+    for (Index v = 0; v < cloud.size(); ++v)
+      if (renumber[v] == 0) {
+        renumber[v] = Index(used.size());
+        used.push_back(v);
+      }
+    if (used.size() < cloud.size()) {
+      context.note("vertices of no triangle", std::to_string(cloud.size() - used.size()) + ": left out");
+      cloud = cloud.selectRows(used);
+      for (auto& triangle : triangles)
+        for (Index& v : triangle) v = renumber[v];
+    }
     if (!cloud.has("normal")) cloud = cloud.with(Column::vectors("normal", meshVertexNormals(cloud.positions(), triangles)));
   } else {
     if (!context.has("neighbors"))

@@ -36,7 +36,7 @@ static NodeSpec mlsHoleFillSpec() {
                       "added, max residual (the largest RMS distance of a fit's neighbors from its bi-quadratic), "
                       "stretch and flipped (of the ring's parameterization), problem (why it was not filled, or "
                       "empty)"})
-      .param(Param::length("ring_width").def("4 spacing").above(0).doc(
+      .param(Param::length("ring_width").def("10 spacing").above(0).doc(
           "the ring parameterized about a hole: the points within this distance of its rim"))
       .param(Param::integer("neighbors").def(24).min(10).max(1000).doc(
           "the MLS fit of each new point: its nearest points, ring and new ones already lifted"))

@@ -13,7 +13,7 @@ params:
   output: { default: out/fill-holes/filled.ply, doc: "the points with the new ones, `filled` 1 on those" }
   holes: { default: out/fill-holes/holes.md, doc: "one row per hole: its size, the points added, why not filled" }
   max_hole_diameter: { default: auto, doc: "wider rims are borders, not holes (auto: a third of the bounding-box diagonal)" }
-  ring_width: { default: 4 spacing, doc: the ring parameterized about each hole }
+  ring_width: { default: 10 spacing, doc: "the ring parameterized about each hole (10 spacings: whole about the holes of a real scan, where the rim thins)" }
 nodes:
   read:
     type: ReadPoints

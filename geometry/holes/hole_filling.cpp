@@ -1,6 +1,7 @@
 #include "pcflow/geometry/holes/hole_filling.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -30,7 +31,7 @@ constexpr double kRingGap = 1.0;
 // Cover radii of a ring point on the surface, in spacings (see holeRegion),
 // and the growth from the one to the other, in grid cells (of about 0.35
 // spacings where the uv map is finest).
-constexpr double kEnclose = 1.5;
+constexpr std::array<double, 2> kEncloseSteps = {1.5, 1.1};
 constexpr double kCover = 0.8;
 constexpr int kGrow = 3;
 constexpr std::size_t kMinRim = 6;
@@ -287,8 +288,21 @@ class HoleFiller {
     double extent = 0;
     for (const Vec2& x : ringUv) extent = std::max(extent, x.cwiseAbs().maxCoeff());
     UvGrid grid(ringUv, std::max(0.35 * finest, 2 * extent / double(kMaxCellsPerSide)));
-    const std::vector<char> region = holeRegion(ring, ringUv, maps, grid, hole);
-    if (region.empty()) return;
+    // the closing cover that leaves room: a small hole (a mesh's, whose rim
+    // has no gaps) may have none farther than kEnclose from its rim
+    std::vector<char> region;
+    for (const double enclose : kEncloseSteps) {
+      hole.problem.clear();
+      region = holeRegion(ring, ringUv, maps, grid, enclose, hole);
+      if (std::find(region.begin(), region.end(), 1) != region.end()) break;
+    }
+    if (std::find(region.begin(), region.end(), 1) == region.end()) {
+      if (!hole.problem.empty() && hole.problem.find("not enclosed") != std::string::npos && kEncloseSteps.size() > 1) {
+        // enclosed at the wider cover, but no room there, and open at the narrower one: nothing to fill
+        hole.problem.clear();
+      }
+      return;
+    }
     auto inHole = [&](const Vec2& x) { return grid.inside(x) && region[grid.cellOf(x)]; };
 
     // Every point the fill sees, in uv and on the surface: the ring's, then
@@ -395,7 +409,7 @@ class HoleFiller {
   // kGrow cells of the hole, through cells uncovered with kCover, the
   // room a new point has (kCover < kEnclose).
   std::vector<char> holeRegion(const Ring& ring, std::span<const Vec2> uv, std::span<const AffineMap> maps,
-                               const UvGrid& grid, FilledHole& hole) const {
+                               const UvGrid& grid, double enclose, FilledHole& hole) const {
     const std::size_t side = grid.side(), cells = side * side;
     auto eachCovered = [&](std::size_t i, double reach, auto&& body) {
       if (!maps[i].valid || !(maps[i].shortest() > 0)) return;
@@ -415,14 +429,14 @@ class HoleFiller {
     };
     std::vector<char> enclosed(cells, 0), room(cells, 0);  // 1: covered
     for (std::size_t i = 0; i < uv.size(); ++i) {
-      eachCovered(i, kEnclose * ring.spacing, [&](std::size_t c) { enclosed[c] = 1; });
+      eachCovered(i, enclose * ring.spacing, [&](std::size_t c) { enclosed[c] = 1; });
       eachCovered(i, kCover * ring.spacing, [&](std::size_t c) { room[c] = 1; });
     }
     // the regions next to the rim, grown through the uncovered cells
     std::vector<char> region(cells, 0);
     std::vector<std::size_t> front, next;
     for (const Index r : ring.rim)
-      eachCovered(r, (kEnclose + 0.5) * ring.spacing, [&](std::size_t c) {
+      eachCovered(r, (enclose + 0.5) * ring.spacing, [&](std::size_t c) {
         if (!enclosed[c] && !region[c]) {
           region[c] = 1;
           front.push_back(c);
