@@ -289,20 +289,19 @@ class HoleFiller {
     for (const Vec2& x : ringUv) extent = std::max(extent, x.cwiseAbs().maxCoeff());
     UvGrid grid(ringUv, std::max(0.35 * finest, 2 * extent / double(kMaxCellsPerSide)));
     // the closing cover that leaves room: a small hole (a mesh's, whose rim
-    // has no gaps) may have none farther than kEnclose from its rim
+    // has no gaps) may have none farther than the widest from its rim. The
+    // widest decides whether the ring encloses the hole: a narrower one
+    // only closes fewer gaps.
     std::vector<char> region;
-    for (const double enclose : kEncloseSteps) {
+    std::string verdict;
+    for (std::size_t step = 0; step < kEncloseSteps.size(); ++step) {
       hole.problem.clear();
-      region = holeRegion(ring, ringUv, maps, grid, enclose, hole);
-      if (std::find(region.begin(), region.end(), 1) != region.end()) break;
+      region = holeRegion(ring, ringUv, maps, grid, kEncloseSteps[step], hole);
+      if (step == 0) verdict = hole.problem;
+      if (!verdict.empty() || std::find(region.begin(), region.end(), 1) != region.end()) break;
     }
-    if (std::find(region.begin(), region.end(), 1) == region.end()) {
-      if (!hole.problem.empty() && hole.problem.find("not enclosed") != std::string::npos && kEncloseSteps.size() > 1) {
-        // enclosed at the wider cover, but no room there, and open at the narrower one: nothing to fill
-        hole.problem.clear();
-      }
-      return;
-    }
+    hole.problem = verdict;
+    if (!verdict.empty() || std::find(region.begin(), region.end(), 1) == region.end()) return;
     auto inHole = [&](const Vec2& x) { return grid.inside(x) && region[grid.cellOf(x)]; };
 
     // Every point the fill sees, in uv and on the surface: the ring's, then
