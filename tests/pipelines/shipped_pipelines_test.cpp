@@ -61,7 +61,8 @@ TEST_CASE("every shipped pipeline has a snapshot test below", "[pipelines]") {
   std::vector<std::string> stems;
   for (const auto& file : shippedPipelines()) stems.push_back(file.stem().string());
   CHECK(stems == std::vector<std::string>{"ball-pivot", "bunny-curvature", "bunny-normals", "curvature-benchmark",
-                                          "demo", "denoise", "normals", "orient-scale-space", "scale-space-mesh"});
+                                          "demo", "denoise", "fill-holes", "fill-mesh-holes", "normals",
+                                          "orient-scale-space", "scale-space-mesh", "scan-to-surface"});
 }
 
 TEST_CASE("pipeline demo matches its snapshots", "[pipelines]") { checkShipped("demo"); }
@@ -72,6 +73,24 @@ TEST_CASE("pipeline scale-space-mesh matches its snapshots", "[pipelines]") { ch
 
 TEST_CASE("pipeline scale-space-mesh matches its snapshots on bun000", "[pipelines]") {
   checkShipped("scale-space-mesh", "bun000.ply", "scale-space-mesh-variants/bun000");
+}
+
+TEST_CASE("pipeline fill-holes matches its snapshots", "[pipelines]") { checkShipped("fill-holes"); }
+
+TEST_CASE("pipeline fill-holes matches its snapshots on bun000", "[pipelines]") {
+  checkShipped("fill-holes", "bun000.ply", "fill-holes-variants/bun000");
+}
+
+TEST_CASE("pipeline fill-mesh-holes matches its snapshots", "[pipelines]") { checkShipped("fill-mesh-holes"); }
+
+TEST_CASE("pipeline fill-mesh-holes matches its snapshots on bun_zipper_res3", "[pipelines]") {
+  checkShipped("fill-mesh-holes", "bun_zipper_res3.ply", "fill-mesh-holes-variants/bun_zipper_res3");
+}
+
+TEST_CASE("pipeline scan-to-surface matches its snapshots", "[pipelines]") { checkShipped("scan-to-surface"); }
+
+TEST_CASE("pipeline scan-to-surface matches its snapshots on bun000", "[pipelines]") {
+  checkShipped("scan-to-surface", "bun000.ply", "scan-to-surface-variants/bun000");
 }
 
 TEST_CASE("pipeline bunny-normals matches its snapshots", "[pipelines]") { checkShipped("bunny-normals"); }
