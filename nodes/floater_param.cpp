@@ -36,6 +36,11 @@ static NodeSpec floaterParamSpec() {
               {.adds = {"uv"},
                .doc = "the patch with `uv` (f64, width 2): the unit disc for `boundary: circle`, the outer loop on "
                       "its circle"})
+      .output("disc", typeOf<PointCloud>(),
+              {.adds = {"uv"},
+               .passes = "points",
+               .doc = "the same points laid out at (u, v, 0), every column kept: Render it beside `points`, "
+                      "coloured alike, to see the map"})
       .output("distortion", typeOf<Table>(),
               {.doc = "one row: stretch (Sander et al. 2001 L2 stretch, 1 = isometry up to scale), "
                       "flipped_triangles, triangles (of the local triangulation the two are measured on), "
@@ -127,7 +132,12 @@ static void runFloaterParam(NodeContext& context) {
     uv.push_back(p.x());
     uv.push_back(p.y());
   }
-  context.set("points", cloud.with(Column::typed("uv", 2, std::move(uv))));
+  std::vector<Vec3> flat;
+  flat.reserve(result.uv.size());
+  for (const Eigen::Vector2d& p : result.uv) flat.emplace_back(p.x(), p.y(), 0);
+  const PointCloud mapped = cloud.with(Column::typed("uv", 2, std::move(uv)));
+  context.set("disc", mapped.withPositions(std::move(flat)));
+  context.set("points", mapped);
   context.set("distortion", std::move(distortion));
 }
 

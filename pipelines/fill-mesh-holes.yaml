@@ -1,28 +1,36 @@
-# Fill the holes of a triangle mesh with new points: its boundary loops are
-# the rims (HoleDetect on the mesh), its vertices the points, normals from
-# its triangles' winding; each hole filled as in fill-holes.yaml.
+# Fill the holes of a triangle mesh with new points: the mesh sampled
+# uniformly by area (Sample, normals from its triangles' winding), the holes
+# found and filled as in fill-holes.yaml. A coarse mesh's holes are a few of
+# its edges wide, too narrow for the fits about them; its samples give the
+# hole the density of a scan. (HoleDetect also reads a mesh's own boundary
+# loops: wire `mesh:` instead of `points:` and `neighbors:`.)
 #   pcflow run pipelines/fill-mesh-holes.yaml --set input=../shared/data/bun_zipper_res3.ply --set output=out/bunny-bottom.ply
 pcflow: 1
 name: fill-mesh-holes
-description: Hole filling of a mesh's boundary loops by MLS (HoleDetect on a mesh, MLSHoleFill)
+description: Hole filling of a mesh by MLS on its samples (Sample, HoleDetect, MLSHoleFill)
 params:
   input: { default: docs/examples/data/wave-hole.off, doc: "the mesh (.ply, .off, .obj, .stl)" }
-  output: { default: out/fill-mesh-holes/filled.ply, doc: "the vertices and the new points, `filled` 1 on those" }
+  output: { default: out/fill-mesh-holes/filled.ply, doc: "the samples and the new points, `filled` 1 on those" }
   holes: { default: out/fill-mesh-holes/holes.md, doc: "one row per hole: its size, the points added, why not filled" }
-  max_hole_diameter: { default: auto, doc: "wider loops are borders, not holes (auto: a third of the bounding-box diagonal)" }
-  ring_width: { default: 4 spacing, doc: "the ring parameterized about each hole (a mesh's loops are whole: 4 spacings are enough)" }
+  n: { default: 40000, doc: the samples of the mesh }
+  max_hole_diameter: { default: auto, doc: "wider rims are borders, not holes (auto: a third of the bounding-box diagonal)" }
+  ring_width: { default: 10 spacing, doc: the ring parameterized about each hole }
 nodes:
   read:
     type: ReadMesh
     params: { path: "${input}" }
-  detect:
-    type: HoleDetect
+  sample:
+    type: Sample
     in: { mesh: read }
-    params: { max_hole_diameter: "${max_hole_diameter}" }
+    params: { shape: mesh, n: "${n}", seed: 1 }
   knn:
     type: KNN
-    in: { points: detect.points }
+    in: { points: sample }
     params: { k: 32 }
+  detect:
+    type: HoleDetect
+    in: { points: sample, neighbors: knn }
+    params: { max_hole_diameter: "${max_hole_diameter}" }
   fill:
     type: MLSHoleFill
     in: { points: detect.points, neighbors: knn }

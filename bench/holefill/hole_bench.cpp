@@ -46,6 +46,10 @@
 // one, fitted by PCA to its 10 nearest points of holed + removed); coverage
 // (the fraction of removed points with a filled point within 1.5 s);
 // pollution and pollution_rms (the polluting points, and their RMS distance);
+// with --own-holes FILE (a PLY of pcflow's fill of the uncut truth: the
+// truth's own holes, the bunny's scanner holes), new points within
+// kOwnHoleReach s of a `filled` point of FILE are not pollution but
+// own_holes: every method may fill those holes too;
 // nn_mean (mean distance of a filled point to its nearest other point of the
 // cloud after filling, in s), nn_cv (their coefficient of variation),
 // nn_ratio and cv_ratio (over case.json's nn_mean and nn_cv).
@@ -89,6 +93,7 @@ constexpr double kBaseFraction = 0.1;      // no --shape: no centre in the lowes
 constexpr double kCoverageRadius = 1.5;    // spacings
 constexpr double kBallGrowth = 0.5;        // spacings: filled points inside the balls grown by this, polluting outside
 constexpr double kFarFromInput = 0.5;      // spacings: an upsampler's new point
+constexpr double kOwnHoleReach = 2.0;      // spacings: a new point this near the fill of the truth's own holes
 constexpr std::size_t kPlaneNeighbors = 10;
 
 bool isHeightField(Shape shape) {
@@ -318,7 +323,24 @@ int score(const bench::HarnessArgs& args) {
     holes.push_back({Vec3(h["centre"][0], h["centre"][1], h["centre"][2]), h["radius"].get<double>()});
   const std::vector<Vec3> holed = readBin(dir / "holed.bin"), removed = readBin(dir / "removed.bin");
 
-  const Fill fill = sortPoints(output, args.option("rule", ""), s, holes, holed);
+  Fill fill = sortPoints(output, args.option("rule", ""), s, holes, holed);
+  std::size_t ownHoles = 0;
+  if (const std::string own = args.option("own-holes", ""); !own.empty()) {
+    const PointTable table = readPoints(own);
+    const ColumnData* flag = table.find("filled");
+    if (flag == nullptr) throw std::invalid_argument("'" + own + "' has no `filled` column");
+    std::vector<Vec3> ownFill;
+    for (std::size_t i = 0; i < table.positions.size(); ++i)
+      if (flag->values.at(i) == 1) ownFill.push_back(table.positions[i]);
+    if (!ownFill.empty()) {
+      const std::vector<double> d = nearestDistances(ownFill, fill.polluting, false);
+      std::vector<Vec3> kept;
+      for (std::size_t i = 0; i < fill.polluting.size(); ++i)
+        if (d[i] <= kOwnHoleReach * s) ++ownHoles;
+        else kept.push_back(fill.polluting[i]);
+      fill.polluting = std::move(kept);
+    }
+  }
   const std::vector<Vec3>& filled = fill.filled;
   // RMS and max distance to the true surface
   auto distances = [&](Positions points) {
@@ -351,6 +373,7 @@ int score(const bench::HarnessArgs& args) {
       {"max", inHoles.max},
       {"coverage", removed.empty() ? 1.0 : static_cast<double>(covered) / static_cast<double>(removed.size())},
       {"pollution", fill.pollutionDefined ? nlohmann::json(fill.polluting.size()) : nlohmann::json()},
+      {"own_holes", ownHoles},
       {"pollution_rms", polluting.rms},
       {"nn_mean", finiteOrNull(nn.mean / s)},
       {"nn_cv", finiteOrNull(nn.cv)},

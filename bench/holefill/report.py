@@ -63,6 +63,8 @@ def cells(r):
     def spacings(key):
         return None if r[key] is None else r[key] / s
     pollution = "n/a" if r["pollution"] is None else f"{r['pollution']:,}"
+    if r.get("own_holes"):
+        pollution += f" (+{r['own_holes']:,} in the scan's own holes)"
     return [f"{r['filled']:,}", fmt(spacings("rms")), fmt(spacings("max")), f"{r['coverage'] * 100:.1f}%",
             pollution, fmt(r["cv_ratio"]), fmt(r["nn_ratio"]), f"{r['wall_seconds']:.1f}"]
 
@@ -70,7 +72,8 @@ def cells(r):
 def full_table(cases):
     out = ["**Hole filling per case, every length in pcflow's spacing s (estimateSpacing) of the truth: filled "
            "points (inside the hole balls grown by 0.5 s); their RMS and max distance to the true surface (in s); "
-           "coverage (target ≥ 98%); pollution (new points outside the grown balls, target 0); CV ratio of the "
+           "coverage (target ≥ 98%); pollution (new points outside the grown balls, target 0; the bunny's in its own "
+           "holes, which pcflow fills on the uncut scan, counted apart); CV ratio of the "
            f"filled points' nearest-neighbour distances (target ≤ {CV_RATIO_TARGET}); their mean over the truth's; "
            "wall seconds**", "",
            row(["case", "s", "method", "filled", "RMS/s", "max/s", "coverage", "pollution", "CV ratio", "nn ratio",

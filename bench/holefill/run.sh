@@ -49,7 +49,7 @@ mls_voxel="${MLS_VOXEL:-2}"
 mls_dilation="${MLS_DILATION:-auto}"
 time_limit="${TIMEOUT:-600}"
 bunny="$root/../shared/data/bunny100k.xyz"
-fill_pipeline="$root/pipelines/fill-holes.yaml"
+fill_pipeline="${FILL_PIPELINE:-$root/pipelines/fill-holes.yaml}"
 python=/usr/bin/python3  # Debian's, where python3-open3d lives
 
 say() { printf '\n== %s\n' "$*" >&2; }
@@ -94,7 +94,7 @@ timed() {
 
 # The methods, on the current case ($case), writing $result and its JSON line to $line.
 run_pcflow() {
-  timed "$line" "$pcflow_cli" run "$fill_pipeline" --set "input=$case/holed.ply" --set "output=$result" \
+  timed "$line" "$pcflow_cli" run "$fill_pipeline" --set "input=$case/holed.ply" --set "output=$result" --set "holes=$result.holes.md" \
     --no-cache -q --progress none -j "$t"
 }
 run_pcl() {
@@ -122,7 +122,8 @@ method() {
       tee -a "$results" >&2
     return 0
   fi
-  if wall=$("$@") && [[ -f "$result" ]] && scored=$("$hole_bench" score "$result" "$case" --rule "$rule"); then
+  if wall=$("$@") && [[ -f "$result" ]] &&
+     scored=$("$hole_bench" score "$result" "$case" --rule "$rule" ${own_holes:+--own-holes "$own_holes"}); then
     local run='{}'
     [[ -s "$line" ]] && run=$(tail -1 "$line" | jq -c . 2>/dev/null || echo '{}')  # pcflow prints no JSON line
     jq -c --argjson h "$head" --argjson run "$run" --arg name "$name" --arg load "$load" --argjson wall "$wall" \
@@ -137,8 +138,17 @@ for shape in $shapes; do
   if [[ "$shape" == bunny ]]; then
     [[ -f "$bunny" ]] || { say "no $bunny (../shared is absent): the bunny's cases are skipped"; continue; }
     truth="$bunny" shape_args=()
+    # the scan's own holes (its bottom, the scanner's shadows): pcflow's fill of the uncut scan marks them, and
+    # no method's new points there count as pollution
+    own_holes="$cases_dir/bunny-own-holes.ply"
+    if [[ -f "$fill_pipeline" && ! -f "$own_holes" ]]; then
+      say "the bunny's own holes: pcflow on the uncut scan"
+      "$pcflow_cli" run "$fill_pipeline" --set "input=$bunny" --set "output=$own_holes" --set "holes=$own_holes.md" \
+        --no-cache -q --progress none >&2
+    fi
+    [[ -f "$own_holes" ]] || own_holes=""
   else
-    truth="$cases_dir/$shape-$n.truth.ply" shape_args=(--shape "$shape")
+    truth="$cases_dir/$shape-$n.truth.ply" shape_args=(--shape "$shape") own_holes=""
     if [[ ! -f "$truth" ]]; then
       say "sampling $shape, $n points"
       "$pcflow_cli" run bench/scale-space/shape.yaml --set "shape=$shape" --set "n=$n" --set noise=0 \

@@ -33,7 +33,7 @@ constexpr double kRingGap = 1.0;
 // spacings where the uv map is finest).
 constexpr std::array<double, 2> kEncloseSteps = {1.5, 1.1};
 constexpr double kCover = 0.8;
-constexpr int kGrow = 3;
+constexpr int kGrow = 1;
 constexpr std::size_t kMinRim = 6;
 constexpr std::size_t kAffineNeighbors = 16;
 // More flipped triangles than this share of the ring's: it is not a disc.
