@@ -76,6 +76,11 @@ static void runCrop(NodeContext& context) {
   if (rim > 0) {
     std::vector<std::uint8_t> boundary(rows.size());
     for (std::size_t k = 0; k < rows.size(); ++k) boundary[k] = depth(cloud.positions()[rows[k]]) <= rim ? 1 : 0;
+    const auto flagged = std::size_t(std::count(boundary.begin(), boundary.end(), 1));
+    if (flagged == rows.size() || flagged == 0)
+      context.warn(std::string(flagged ? "every" : "no") + " point kept is within the rim (" + shortNumber(rim) +
+                   " of the region's surface" + (ball ? "" : ", every face of the box counting, a flat one too") +
+                   "): the `boundary` flags say nothing; choose a rim of about a spacing");
     cropped = cropped.with(Column::typed("boundary", 1, std::move(boundary)));
   }
   context.note("kept", std::to_string(rows.size()) + " of " + std::to_string(cloud.size()));

@@ -110,6 +110,13 @@ static void runFloaterParam(NodeContext& context) {
                                 (boundary.size() == 1 ? " point" : " points") +
                                 "; the outer loop needs at least 3 (are the neighbor lists linking the boundary "
                                 "points to each other?)");
+  std::size_t flagged = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) flagged += cloud.column("boundary").at(i) != 0;
+  if (flagged > boundary.size())
+    context.warn(std::to_string(flagged - boundary.size()) + " of the " + std::to_string(flagged) +
+                 " boundary points are not linked to the outer loop through the neighbor lists (a hole's rim, or "
+                 "the loop broken by too few neighbors): they stay interior; the loop has " +
+                 std::to_string(boundary.size()));
   const std::vector<Index> loop = orderBoundaryLoop(cloud.positions(), boundary);
   const FloaterOptions options{.weights = parseWeights(context.text("weights")),
                                .boundary = context.text("boundary") == "free" ? FloaterBoundary::free

@@ -37,9 +37,13 @@ static NodeSpec holeDetectSpec() {
       .output("points", typeOf<PointCloud>(),
               {.adds = {"boundary", "hole_id", "normal"},
                .passes = "points",
+               .unoriented = {"normal"},
+               .signsFromInput = true,
                .doc = "the points (a mesh's vertices of some triangle, with its vertex columns and area-weighted "
                       "`normal` where it has none), `boundary` 1 on every rim and border, `hole_id` the hole's "
-                      "number (1, 2, ...; 0 off the holes and on borders)"})
+                      "number (1, 2, ...; 0 off the holes and on borders). `normal` keeps the signs the input's had: "
+                      "oriented after OrientNormals, not after PCAFrame alone; a mesh's, from its winding, count as "
+                      "unoriented for the load-time check, which cannot see the winding"})
       .output("holes", typeOf<Table>(),
               {.doc = "one row per rim: hole (its `hole_id`, 0 for a border), kind (hole or border), points, "
                       "diameter (the largest distance between two of its points); holes first, widest first"})
@@ -48,7 +52,7 @@ static NodeSpec holeDetectSpec() {
           "in its tangent plane (a border point sees about 180°)"))
       .param(Param::real("weak_angle").def(110.0).min(1).max(359).doc(
           "degrees: a point whose empty sector is wider than this is on a boundary too when it is linked to one "
-          "wider than `angle` (hysteresis: rims stay whole); at most `angle`"))
+          "wider than `angle` (hysteresis: rims stay whole); `angle` where it is larger (a note says so)"))
       .param(Param::length("max_hole_diameter").def("auto").above(0).allowAuto("a third of the bounding-box diagonal")
                  .doc("rims wider than this are borders (an open surface's outer edge, a scan's silhouette), not holes"))
       .param(Param::integer("min_points").def(6).min(1).max(1000000).doc(
@@ -112,12 +116,17 @@ static void runHoleDetect(NodeContext& context) {
   if (cloud.size() < 3)
     throw std::invalid_argument("the cloud has " + std::to_string(cloud.size()) +
                                 (cloud.size() == 1 ? " point" : " points") + ": a hole needs a surface around it");
+  if (!(cloudDiagonal(cloud) > 0))
+    throw std::invalid_argument("the " + std::to_string(cloud.size()) +
+                                " points are all at one position: no surface, no holes");
   HoleDetectionOptions options;
   options.angleThreshold = context.real("angle") * std::numbers::pi / 180;
-  if (context.real("weak_angle") > context.real("angle"))
-    throw std::invalid_argument("weak_angle " + shortNumber(context.real("weak_angle")) + " is larger than angle " +
-                                shortNumber(context.real("angle")) + ": it must be at most that");
-  options.weakAngleThreshold = context.real("weak_angle") * std::numbers::pi / 180;
+  double weak = context.real("weak_angle");
+  if (weak > context.real("angle")) {
+    context.note("weak_angle", shortNumber(context.real("angle")) + " (angle, below " + shortNumber(weak) + ")");
+    weak = context.real("angle");
+  }
+  options.weakAngleThreshold = weak * std::numbers::pi / 180;
   options.maxHoleDiameter =
       resolveLength(context, "max_hole_diameter", cloud, [&] { return kAutoDiameterShare * cloudDiagonal(cloud); });
   options.minPoints = context.count("min_points");
@@ -134,6 +143,11 @@ static void runHoleDetect(NodeContext& context) {
     for (const Index i : hole.rim) holeId[i] = id;
   }
   const std::size_t holes = found.holeCount(), borders = found.holes.size() - holes;
+  const auto onRims = std::size_t(std::count(found.boundary.begin(), found.boundary.end(), 1));
+  if (!meshWired && 10 * onRims > cloud.size())
+    context.warn(std::to_string(onRims) + " of " + std::to_string(cloud.size()) +
+                 " points are on a boundary: neighborhoods this small see gaps everywhere; give HoleDetect KNN "
+                 "k = 32");
   context.note("holes", std::to_string(holes));
   context.note("borders", std::to_string(borders));
   context.set("points", cloud.with(Column::typed("boundary", 1, found.boundary))

@@ -2,6 +2,7 @@
 // parameterized (FloaterParam), Poisson-disk samples in the hole at the
 // ring's density, each lifted to the surface by an MLS bi-quadratic fit.
 #include <algorithm>
+#include <map>
 #include <string>
 
 #include "pcflow/geometry/holes/hole_filling.hpp"
@@ -30,7 +31,8 @@ static NodeSpec mlsHoleFillSpec() {
                .passes = "points",
                .doc = "the input's points, then the new ones hole by hole, each from its rim inward: `filled` 0 "
                       "for the input's, 1 for new points, whose `normal` is the fit's (oriented like their "
-                      "neighbors'), `hole_id` the hole they fill, and 0 in every other column"})
+                      "neighbors'), `hole_id` the hole they fill, and 0 in every other column; the input's `origin` "
+                      "is dropped (a new point has no raw point)"})
       .output("holes", typeOf<Table>(),
               {.doc = "one row per hole: hole, diameter, rim points, ring points, spacing (of the new points), "
                       "added, max residual (the largest RMS distance of a fit's neighbors from its bi-quadratic), "
@@ -61,14 +63,18 @@ static void runMlsHoleFill(NodeContext& context) {
                                 (cloud.size() == 1 ? " point" : " points") + ": no surface to fill");
   const Neighbors& neighbors = neighborsOf(context, cloud);
   const std::span<const double> boundary = cloud.scalars("boundary"), holeId = cloud.scalars("hole_id");
-  // the rims by hole_id; boundary points of no hole are a border's
-  int holes = 0;
-  for (double id : holeId) holes = std::max(holes, int(id));
-  std::vector<std::vector<Index>> rims(std::size_t(std::max(holes, 0)));
+  // the rims by the hole ids present (HoleDetect's 1, 2, ...); boundary points of no hole are a border's
+  std::map<std::int64_t, std::vector<Index>> byId;
   std::vector<std::uint8_t> border(cloud.size(), 0);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (holeId[i] >= 1) rims[std::size_t(holeId[i]) - 1].push_back(Index(i));
+    if (holeId[i] >= 1) byId[std::int64_t(holeId[i])].push_back(Index(i));
     else if (boundary[i] != 0) border[i] = 1;
+  }
+  std::vector<std::int64_t> ids;
+  std::vector<std::vector<Index>> rims;
+  for (auto& [id, rim] : byId) {
+    ids.push_back(id);
+    rims.push_back(std::move(rim));
   }
   HoleFillOptions options;
   options.ringWidth = resolveLength(context, "ring_width", cloud);
@@ -79,33 +85,43 @@ static void runMlsHoleFill(NodeContext& context) {
 
   Table table({"hole", "diameter", "rim points", "ring points", "spacing", "added", "max residual", "stretch",
                "flipped", "problem"});
-  std::size_t unfilled = 0;
+  std::size_t filledHoles = 0;
+  std::vector<std::string> empty;  // the ids of the rims with no room for a point
   for (std::size_t h = 0; h < filling.holes.size(); ++h) {
     const FilledHole& hole = filling.holes[h];
-    table.addRow({double(h + 1), hole.diameter, double(hole.rimPoints), double(hole.ringPoints), hole.spacing,
+    table.addRow({double(ids[h]), hole.diameter, double(hole.rimPoints), double(hole.ringPoints), hole.spacing,
                   double(hole.added), hole.maxResidual, hole.stretch, double(hole.flippedTriangles), hole.problem});
-    if (!hole.problem.empty()) {
-      ++unfilled;
-      context.warn("hole " + std::to_string(h + 1) + " (diameter " + shortNumber(hole.diameter) + ", " +
+    if (hole.added) ++filledHoles;
+    if (hole.problem == kNothingToFill) empty.push_back(std::to_string(ids[h]));
+    else if (!hole.problem.empty())
+      context.warn("hole " + std::to_string(ids[h]) + " (diameter " + shortNumber(hole.diameter) + ", " +
                    std::to_string(hole.rimPoints) + " rim points) not filled: " + hole.problem);
-    }
+  }
+  if (!empty.empty()) {
+    std::string list;
+    for (std::size_t k = 0; k < std::min<std::size_t>(empty.size(), 10); ++k) list += (k ? ", " : "") + empty[k];
+    if (empty.size() > 10) list += ", ...";
+    context.warn(std::to_string(empty.size()) + (empty.size() == 1 ? " rim encloses" : " rims enclose") +
+                 " no room for a point (gaps of the sampling, not holes): hole " + list + "; nothing added there");
   }
   const std::size_t n = cloud.size(), added = filling.points.size();
-  std::vector<std::uint8_t> filled(n + added, 0);
-  std::fill(filled.begin() + std::ptrdiff_t(n), filled.end(), 1);
+  // `filled` 1 on the new points, and on the input's own new points (a cloud filled before)
+  std::vector<std::uint8_t> filled(n + added, 1);
+  for (std::size_t i = 0; i < n; ++i) filled[i] = cloud.has("filled") && cloud.column("filled").at(i) != 0;
   std::vector<Vec3> normals(cloud.vectors("normal").begin(), cloud.vectors("normal").end());
   normals.insert(normals.end(), filling.normals.begin(), filling.normals.end());
-  std::vector<double> ids(holeId.begin(), holeId.end());
-  for (const int h : filling.hole) ids.push_back(double(h + 1));
-  PointCloud result = cloud.withRowsAppended(filling.points);
+  std::vector<double> newIds(holeId.begin(), holeId.end());
+  for (const int h : filling.hole) newIds.push_back(double(ids[std::size_t(h)]));
+  // `origin` maps a row to a raw point, which a new point has none of: dropped, so that a smoother
+  // downstream (MCMStep, BackTrack) numbers the rows afresh
+  PointCloud result = cloud.without("origin").withRowsAppended(filling.points);
   const ColumnType idType = cloud.column("hole_id").type();
-  ColumnValues idValues(idType, ids.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) idValues.set(i, ids[i]);
+  ColumnValues idValues(idType, newIds.size());
+  for (std::size_t i = 0; i < newIds.size(); ++i) idValues.set(i, newIds[i]);
   result = result.with(Column::typed("filled", 1, std::move(filled)))
                .with(Column::vectors("normal", std::move(normals)))
                .with(Column::fromValues("hole_id", 1, std::move(idValues)));
-  context.note("holes filled", std::to_string(filling.holes.size() - unfilled) + " of " +
-                                   std::to_string(filling.holes.size()));
+  context.note("holes filled", std::to_string(filledHoles) + " of " + std::to_string(filling.holes.size()));
   context.note("points added", std::to_string(added));
   context.set("points", std::move(result));
   context.set("holes", std::move(table));

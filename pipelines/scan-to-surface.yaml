@@ -1,16 +1,19 @@
 # From a raw scan to a surface: denoise it (RobustDenoise, Mederos et al.),
-# mesh it at a coarse scale and carry the mesh back (MCMStep, BallPivot,
-# BackTrack: Digne et al.), then fill the mesh's holes with new points on
-# the MLS surface about them (HoleDetect on the mesh's boundary loops,
-# MLSHoleFill). Writes the mesh, the points with the new ones, and the holes.
+# fill its holes with new points on the MLS surface about them (HoleDetect,
+# MLSHoleFill), then mesh the whole at a coarse scale and carry the mesh back
+# to the points (MCMStep, BallPivot, BackTrack: Digne et al.), so that the
+# mesh closes over the filled holes. Filling before meshing: a ball-pivoting
+# mesh's loops about a scanner's hole are the same rims, but its triangles
+# would then have to be re-pivoted over the new points. Writes the mesh, the
+# filled points and the holes.
 #   pcflow run pipelines/scan-to-surface.yaml --set input=../shared/data/bun000.ply --set output=out/bun000-surface
 pcflow: 1
 name: scan-to-surface
-description: Denoise, mesh and fill a raw scan (RobustDenoise, MCMStep, BallPivot, BackTrack, HoleDetect, MLSHoleFill)
+description: Denoise, fill and mesh a raw scan (RobustDenoise, HoleDetect, MLSHoleFill, MCMStep, BallPivot, BackTrack)
 params:
   input: { default: docs/examples/data/torus-holes.xyz, doc: the raw point file }
   output: { default: out/scan-to-surface, doc: "the folder for mesh.ply, filled.ply and holes.md" }
-  max_hole_diameter: { default: auto, doc: "wider loops are borders (auto: a third of the bounding-box diagonal)" }
+  max_hole_diameter: { default: auto, doc: "wider rims are borders (auto: a third of the bounding-box diagonal)" }
 nodes:
   read:
     type: ReadPoints
@@ -23,37 +26,42 @@ nodes:
     type: RobustDenoise
     in: { points: read, neighbors: grown }
     params: { max_neighbors: 64 }
-  smooth:
-    type: MCMStep
-    in: { points: denoised }
   knn:
     type: KNN
-    in: { points: smooth.points }
-    params: { k: 16 }
+    in: { points: denoised }
+    params: { k: 32 }
   pca:
     type: PCAFrame
-    in: { points: smooth.points, neighbors: knn }
+    in: { points: denoised, neighbors: knn }
   orient:
     type: OrientNormals
     in: { points: pca.points, neighbors: knn }
+  detect:
+    type: HoleDetect
+    in: { points: orient, neighbors: knn }
+    params: { max_hole_diameter: "${max_hole_diameter}" }
+  fill:
+    type: MLSHoleFill
+    in: { points: detect.points, neighbors: knn }
+  smooth:
+    type: MCMStep
+    in: { points: fill.points }
+  near:
+    type: KNN
+    in: { points: smooth.points }
+    params: { k: 16 }
+  frames:
+    type: PCAFrame
+    in: { points: smooth.points, neighbors: near }
+  signed:
+    type: OrientNormals
+    in: { points: frames.points, neighbors: near }
   mesh:
     type: BallPivot
-    in: { points: orient }
+    in: { points: signed }
   back:
     type: BackTrack
     in: { mesh: mesh.mesh, trajectory: smooth.trajectory }
-  detect:
-    type: HoleDetect
-    in: { mesh: back }
-    params: { max_hole_diameter: "${max_hole_diameter}" }
-  near:
-    type: KNN
-    in: { points: detect.points }
-    params: { k: 32 }
-  fill:
-    type: MLSHoleFill
-    in: { points: detect.points, neighbors: near }
-    params: { ring_width: 4 spacing }
   write_mesh:
     type: WriteMesh
     in: { mesh: back }

@@ -47,14 +47,6 @@ double largestGapAbout(Positions points, const Vec3& normal, Index i, std::span<
   return gap;
 }
 
-double diameterOf(Positions points, std::span<const Index> rim) {
-  double largest = 0;
-  for (std::size_t a = 0; a < rim.size(); ++a)
-    for (std::size_t b = a + 1; b < rim.size(); ++b)
-      largest = std::max(largest, (points[rim[a]] - points[rim[b]]).squaredNorm());
-  return std::sqrt(largest);
-}
-
 // Groups in the output order (holes, then borders; each by decreasing
 // diameter, then smallest rim index), every point's id and flag set.
 HoleDetection finish(std::size_t n, std::vector<DetectedHole> groups, std::vector<double> gaps,
@@ -85,6 +77,30 @@ Index findRoot(std::vector<Index>& parent, Index i) {
 }
 
 }  // namespace
+
+double rimDiameter(Positions points, std::span<const Index> rim) {
+  double largest = 0;
+  if (rim.size() <= kExactDiameterPoints) {
+    for (std::size_t a = 0; a < rim.size(); ++a)
+      for (std::size_t b = a + 1; b < rim.size(); ++b)
+        largest = std::max(largest, (points[rim[a]] - points[rim[b]]).squaredNorm());
+    return std::sqrt(largest);
+  }
+  // double sweeps: the point farthest from a point, then the one farthest from that
+  Index from = rim[0];
+  for (int sweep = 0; sweep < 4; ++sweep) {
+    Index farthest = from;
+    double best = -1;
+    for (const Index i : rim)
+      if (const double d = (points[i] - points[from]).squaredNorm(); d > best) {
+        best = d;
+        farthest = i;
+      }
+    largest = std::max(largest, best);
+    from = farthest;
+  }
+  return std::sqrt(largest);
+}
 
 std::size_t HoleDetection::holeCount() const {
   return std::size_t(std::count_if(holes.begin(), holes.end(), [](const DetectedHole& h) { return !h.border; }));
@@ -139,7 +155,7 @@ HoleDetection detectHoles(Positions points, std::span<const Vec3> normals, const
     }
     groups[std::size_t(groupOf[root])].rim.push_back(i);
   }
-  parallelFor(groups.size(), [&](std::size_t g) { groups[g].diameter = diameterOf(points, groups[g].rim); }, {}, 1);
+  parallelFor(groups.size(), [&](std::size_t g) { groups[g].diameter = rimDiameter(points, groups[g].rim); }, {}, 1);
   return finish(n, std::move(groups), std::move(gaps), options);
 }
 
@@ -151,7 +167,7 @@ HoleDetection detectMeshHoles(Positions vertices, std::span<const std::array<Ind
   for (BoundaryLoop& loop : boundaryLoops(vertices, triangles)) {
     DetectedHole group;
     group.rim = std::move(loop.vertices);
-    group.diameter = diameterOf(vertices, group.rim);
+    group.diameter = rimDiameter(vertices, group.rim);
     for (const Index v : group.rim) gaps[v] = std::numbers::pi;
     groups.push_back(std::move(group));
   }

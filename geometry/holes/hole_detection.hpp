@@ -55,7 +55,7 @@ struct HoleDetectionOptions {
 
 struct DetectedHole {
   std::vector<Index> rim;  // its boundary points, by increasing index (a mesh's: in order along the loop)
-  double diameter = 0;     // the largest distance between two of them
+  double diameter = 0;     // the largest distance between two of them (rimDiameter)
   bool border = false;     // diameter > maxHoleDiameter: an outer border, not a hole
 };
 
@@ -68,6 +68,14 @@ struct HoleDetection {
   std::vector<DetectedHole> holes;
   std::size_t holeCount() const;      // the groups that are not borders
 };
+
+// The largest distance between two points of `rim` (indices into points):
+// exact up to kExactDiameterPoints points (O(m^2)); beyond, four double
+// sweeps (the point farthest from a point, then the one farthest from
+// that, ...: exact for a convex rim, at least half the diameter always),
+// so that a rim of 10^5 points (a scan's border) costs O(m).
+inline constexpr std::size_t kExactDiameterPoints = 4096;
+double rimDiameter(Positions points, std::span<const Index> rim);
 
 // The largest angular gap about every point: its neighbors other than
 // itself (and its exact duplicates) projected on the plane orthogonal to

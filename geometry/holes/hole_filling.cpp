@@ -5,10 +5,12 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <cstdio>
 #include <stdexcept>
 
 #include <Eigen/Dense>
 
+#include "pcflow/geometry/holes/hole_detection.hpp"
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
 #include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/geometry/parallel.hpp"
@@ -35,6 +37,14 @@ constexpr std::array<double, 2> kEncloseSteps = {1.5, 1.1};
 constexpr double kCover = 0.8;
 constexpr int kGrow = 1;
 constexpr std::size_t kMinRim = 6;
+// A ring narrower than this many of its spacings cannot enclose a hole.
+constexpr double kMinRingSpacings = 3;
+
+std::string shortLength(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 constexpr std::size_t kAffineNeighbors = 16;
 // More flipped triangles than this share of the ring's: it is not a disc.
 constexpr double kMaxFlipped = 0.02;
@@ -149,9 +159,7 @@ class HoleFiller {
   // problem text in hole.problem when it cannot be filled.
   void fill(std::span<const Index> rimGlobal, std::uint64_t stream, FilledHole& hole, HoleFilling& out) const {
     hole.rimPoints = rimGlobal.size();
-    for (std::size_t a = 0; a < rimGlobal.size(); ++a)
-      for (std::size_t b = a + 1; b < rimGlobal.size(); ++b)
-        hole.diameter = std::max(hole.diameter, (points_[rimGlobal[a]] - points_[rimGlobal[b]]).norm());
+    hole.diameter = rimDiameter(points_, rimGlobal);
     if (rimGlobal.size() < kMinRim) {
       hole.problem = "its rim has " + count(rimGlobal.size(), "point", "points") + "; at least " +
                      std::to_string(kMinRim) + " are needed to fit the surface around it";
@@ -168,6 +176,12 @@ class HoleFiller {
       return;
     }
     hole.spacing = ring.spacing;
+    if (options_.ringWidth < kMinRingSpacings * ring.spacing) {
+      hole.problem = "its ring, " + shortLength(options_.ringWidth) + " wide, is under " +
+                     std::to_string(int(kMinRingSpacings)) + " of its spacings (" + shortLength(ring.spacing) +
+                     "): too thin to enclose the hole and carry the fits; use a larger ring_width";
+      return;
+    }
     std::vector<Index> loop;
     if (!outerLoop(ring, loop, hole)) return;
     FloaterParameterization map;
@@ -301,7 +315,11 @@ class HoleFiller {
       if (!verdict.empty() || std::find(region.begin(), region.end(), 1) != region.end()) break;
     }
     hole.problem = verdict;
-    if (!verdict.empty() || std::find(region.begin(), region.end(), 1) == region.end()) return;
+    if (!verdict.empty()) return;
+    if (std::find(region.begin(), region.end(), 1) == region.end()) {
+      hole.problem = std::string(kNothingToFill);
+      return;
+    }
     auto inHole = [&](const Vec2& x) { return grid.inside(x) && region[grid.cellOf(x)]; };
 
     // Every point the fill sees, in uv and on the surface: the ring's, then
@@ -347,7 +365,10 @@ class HoleFiller {
       }
     }
     const std::size_t sampled = uv.size() - ringCount;
-    if (sampled == 0) return;  // nothing to fill: a gap no wider than the spacing
+    if (sampled == 0) {
+      hole.problem = std::string(kNothingToFill);
+      return;
+    }
     // from the rim inward: by distance to the nearest rim point
     std::vector<double> depth(sampled, std::numeric_limits<double>::infinity());
     for (std::size_t k = 0; k < sampled; ++k)
@@ -473,12 +494,13 @@ class HoleFiller {
   // as (squared uv distance, id); searched in growing squares.
   static void nearestInUv(const UvGrid& grid, std::span<const Vec2> uv, const Vec2& x, std::size_t want,
                           std::vector<std::pair<double, Index>>& found) {
+    const double reachAll = 1.5 * grid.cell() * double(grid.side());  // past it the grid holds no more
     for (double radius = 4 * grid.cell();; radius *= 1.5) {
       found.clear();
       grid.near(x, radius, [&](Index p) { found.emplace_back((uv[p] - x).squaredNorm(), p); });
       std::sort(found.begin(), found.end());
       // complete when the want-th lies within the searched radius
-      if ((found.size() >= want && found[want - 1].first <= radius * radius) || radius > 3) break;
+      if ((found.size() >= want && found[want - 1].first <= radius * radius) || radius > reachAll) break;
     }
     if (found.size() > want) found.resize(want);
   }

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pcflow/geometry/holes/floater_parameterization.hpp"
@@ -62,6 +63,11 @@ struct FilledHole {
   std::string problem;          // why it was not filled ("" when it was)
 };
 
+// The problem of a hole with no room for a new point: the rim of a gap of
+// the sampling, about 2 spacings wide, not a hole to fill.
+inline constexpr std::string_view kNothingToFill =
+    "nothing to fill: its rim encloses no room for a point (a gap of the sampling)";
+
 struct HoleFilling {
   std::vector<Vec3> points;    // the new points, hole by hole, each hole's from its rim inward
   std::vector<Vec3> normals;   // unit, oriented like their neighbors' normals
@@ -76,8 +82,9 @@ struct HoleFilling {
 // ring that is not a disc (its outer edge in several pieces: a handle, a
 // tunnel, or another border in reach), a ring reaching a point of `stop`
 // (nonzero: a border's points; empty: none), a hole that is not enclosed in
-// uv (its empty region joins the ring's outside). A rim that encloses no
-// room for a point (a void of a random sampling) adds none, with no problem.
+// uv (its empty region joins the ring's outside), a ring narrower than 3
+// of its spacings. A rim that encloses no room for a point (a void of a
+// random sampling) adds none, its problem kNothingToFill.
 // normals: unit or zero, oriented; the new normals follow them.
 // std::invalid_argument for sizes that do not fit, an index out of range,
 // a non-finite point, or options out of range.

@@ -79,3 +79,13 @@ TEST_CASE("Crop: an empty region and a reversed box are errors", "[nodes][crop][
   CHECK_THAT(errorOf("{ center: [10, 0, 0], radius: 1 }"), Catch::Contains("no point of the 49 is inside the ball"));
   CHECK_THAT(errorOf("{ shape: box, min: [1, 0, 0], max: [0, 1, 1] }"), Catch::Contains("min must not exceed its max"));
 }
+
+TEST_CASE("Crop: a rim that flags every point, or none, is said", "[nodes][crop][bad_input]") {
+  // a flat box (z from 0 to 0): every point lies on its z faces, so every one is within the rim
+  const auto flat = test::runPipeline(cropPipeline("{ shape: box, min: [-2, -2, 0], max: [2, 2, 0], rim: 0.5 }"),
+                                      {.bindings = {{"cloud", Value::of(grid())}}});
+  REQUIRE(flat.record("crop").warnings.size() == 1);
+  CHECK_THAT(flat.record("crop").warnings[0], Catch::Contains("every point") && Catch::Contains("flat one"));
+  const auto fine = test::runPipeline(cropPipeline("{ radius: 2, rim: 0.5 }"), {.bindings = {{"cloud", Value::of(grid())}}});
+  CHECK(fine.record("crop").warnings.empty());
+}

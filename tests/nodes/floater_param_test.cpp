@@ -120,6 +120,9 @@ TEST_CASE("FloaterParam: the largest connected group of boundary points is the o
   for (std::size_t i : inner) d.boundary[i] = 1;
   const auto result = test::runPipeline(pipeline("{ weights: harmonic }"), {.bindings = {{"cloud", Value::of(cloudOf(d))}}});
   const auto& cloud = result.output("param", "points").as<PointCloud>();
+  // and a warning says 3 flagged points were left out of the loop
+  REQUIRE(result.record("param").warnings.size() == 1);
+  CHECK_THAT(result.record("param").warnings[0], Catch::Contains("3 of the 51 boundary points"));
   const auto values = cloud.column("uv").as<double>();
   for (std::size_t i : inner) CHECK(std::hypot(values[2 * i], values[2 * i + 1]) < 0.25);
   CHECK(similarityResidual(cloud.positions(), values) < 1e-10);

@@ -111,3 +111,16 @@ TEST_CASE("detectHoles refuses options and inputs that do not fit", "[holes]") {
   CHECK_THROWS_WITH(detectHoles(points, normals, lists, {.maxHoleDiameter = 0}), Catch::Contains("diameter"));
   CHECK_THROWS_WITH(detectHoles(points, std::vector<Vec3>(3, Vec3::UnitZ()), lists), Catch::Contains("3 normals"));
 }
+
+TEST_CASE("rimDiameter is exact on small rims and on a large round one, in linear time", "[holes]") {
+  std::vector<Vec3> circle;
+  std::vector<Index> rim;
+  for (int k = 0; k < 100000; ++k) {  // beyond kExactDiameterPoints: the double sweeps
+    const double a = 2 * std::numbers::pi * k / 100000;
+    circle.emplace_back(3 * std::cos(a), 3 * std::sin(a), 1);
+    rim.push_back(Index(k));
+  }
+  CHECK(rimDiameter(circle, rim) == Approx(6).epsilon(1e-9));
+  const std::vector<Index> few = {0, 25000, 50000};
+  CHECK(rimDiameter(circle, few) == Approx(6).epsilon(1e-12));  // exact: the pair 0, 50000
+}
