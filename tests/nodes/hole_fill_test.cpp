@@ -108,7 +108,7 @@ nodes:
                     Catch::Contains("oriented") && Catch::Contains("OrientNormals"));
 }
 
-TEST_CASE("MLSHoleFill groups rims by the hole ids present; thin rings and gaps are said", "[nodes][holes][bad_input]") {
+TEST_CASE("MLSHoleFill groups rims by the hole ids present and says when a ring is too thin", "[nodes][holes][bad_input]") {
   // one rim numbered 3,000,000 (an id from elsewhere): one row, that id, at once
   const PointCloud holed = holedPlane();
   const auto detected = run(fillPipeline(), holed).output("detect", "points").as<PointCloud>();
