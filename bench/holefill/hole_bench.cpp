@@ -46,9 +46,10 @@
 // one, fitted by PCA to its 10 nearest points of holed + removed); coverage
 // (the fraction of removed points with a filled point within 1.5 s);
 // pollution and pollution_rms (the polluting points, and their RMS distance);
-// with --own-holes FILE (a PLY of pcflow's fill of the uncut truth: the
-// truth's own holes, the bunny's scanner holes), new points within
-// kOwnHoleReach s of a `filled` point of FILE are not pollution but
+// with --own-holes FILE (pcflow's fill of the uncut truth, whose `hole_id`
+// marks the rims of the truth's own holes: the bunny's bottom and scanner
+// shadows), new points within a ball about one of those rims (its centroid,
+// to its farthest point and kOwnHoleReach s more) are not pollution but
 // own_holes: every method may fill those holes too;
 // nn_mean (mean distance of a filled point to its nearest other point of the
 // cloud after filling, in s), nn_cv (their coefficient of variation),
@@ -59,6 +60,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -93,7 +95,7 @@ constexpr double kBaseFraction = 0.1;      // no --shape: no centre in the lowes
 constexpr double kCoverageRadius = 1.5;    // spacings
 constexpr double kBallGrowth = 0.5;        // spacings: filled points inside the balls grown by this, polluting outside
 constexpr double kFarFromInput = 0.5;      // spacings: an upsampler's new point
-constexpr double kOwnHoleReach = 2.0;      // spacings: a new point this near the fill of the truth's own holes
+constexpr double kOwnHoleReach = 2.0;      // spacings: beyond the rim of one of the truth's own holes
 constexpr std::size_t kPlaneNeighbors = 10;
 
 bool isHeightField(Shape shape) {
@@ -326,20 +328,29 @@ int score(const bench::HarnessArgs& args) {
   Fill fill = sortPoints(output, args.option("rule", ""), s, holes, holed);
   std::size_t ownHoles = 0;
   if (const std::string own = args.option("own-holes", ""); !own.empty()) {
+    // each own hole as a ball: its rim's centroid, out to its farthest rim point and kOwnHoleReach s more
     const PointTable table = readPoints(own);
-    const ColumnData* flag = table.find("filled");
-    if (flag == nullptr) throw std::invalid_argument("'" + own + "' has no `filled` column");
-    std::vector<Vec3> ownFill;
+    const ColumnData* id = table.find("hole_id");
+    if (id == nullptr) throw std::invalid_argument("'" + own + "' has no `hole_id` column");
+    std::map<long, std::vector<Vec3>> rims;
     for (std::size_t i = 0; i < table.positions.size(); ++i)
-      if (flag->values.at(i) == 1) ownFill.push_back(table.positions[i]);
-    if (!ownFill.empty()) {
-      const std::vector<double> d = nearestDistances(ownFill, fill.polluting, false);
-      std::vector<Vec3> kept;
-      for (std::size_t i = 0; i < fill.polluting.size(); ++i)
-        if (d[i] <= kOwnHoleReach * s) ++ownHoles;
-        else kept.push_back(fill.polluting[i]);
-      fill.polluting = std::move(kept);
+      if (id->values.at(i) >= 1) rims[long(id->values.at(i))].push_back(table.positions[i]);
+    std::vector<Hole> ownBalls;
+    for (const auto& [key, rim] : rims) {
+      Vec3 centre = Vec3::Zero();
+      for (const Vec3& p : rim) centre += p;
+      centre /= double(rim.size());
+      double reach = 0;
+      for (const Vec3& p : rim) reach = std::max(reach, (p - centre).norm());
+      ownBalls.push_back({centre, reach + kOwnHoleReach * s});
     }
+    std::vector<Vec3> kept;
+    for (const Vec3& p : fill.polluting)
+      if (std::any_of(ownBalls.begin(), ownBalls.end(), [&](const Hole& h) { return (p - h.centre).norm() <= h.radius; }))
+        ++ownHoles;
+      else
+        kept.push_back(p);
+    fill.polluting = std::move(kept);
   }
   const std::vector<Vec3>& filled = fill.filled;
   // RMS and max distance to the true surface
