@@ -25,6 +25,7 @@
 # MLS_DILATION (its dilation iterations, default auto: ceil(R / MLS_VOXEL),
 # enough to reach a hole's centre), K (Open3D's normal
 # estimation and orientation where the truth has no normals, default 16),
+# FILL_PIPELINE (pcflow's pipeline, default pipelines/fill-holes.yaml),
 # TIMEOUT (seconds per method run, default 600).
 # Installs the peers from Debian when missing (libpcl-dev, python3-open3d:
 # the core build never needs them). pcflow's rows need
