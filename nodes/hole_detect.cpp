@@ -144,10 +144,15 @@ static void runHoleDetect(NodeContext& context) {
   }
   const std::size_t holes = found.holeCount(), borders = found.holes.size() - holes;
   const auto onRims = std::size_t(std::count(found.boundary.begin(), found.boundary.end(), 1));
-  if (!meshWired && 10 * onRims > cloud.size())
+  if (!meshWired && 10 * onRims > cloud.size()) {
+    const Neighbors& lists = neighborsOf(context, cloud);
+    const double mean = double(lists.indices.size()) / double(cloud.size());
     context.warn(std::to_string(onRims) + " of " + std::to_string(cloud.size()) +
-                 " points are on a boundary: neighborhoods this small see gaps everywhere; give HoleDetect KNN "
-                 "k = 32");
+                 " points are on a boundary: with " + shortNumber(mean) + " neighbors a point and `angle` " +
+                 shortNumber(context.real("angle")) + "°, the sampling's own gaps pass the test; give HoleDetect "
+                 "KNN k = 32 or more and an angle of about 115° (the defaults), or check that the normals fit the "
+                 "points");
+  }
   context.note("holes", std::to_string(holes));
   context.note("borders", std::to_string(borders));
   context.set("points", cloud.with(Column::typed("boundary", 1, found.boundary))

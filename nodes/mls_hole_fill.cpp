@@ -24,7 +24,8 @@ static NodeSpec mlsHoleFillSpec() {
       .input("points", typeOf<PointCloud>(),
              {.needs = {"normal", "boundary", "hole_id"},
               .needsOriented = {"normal"},
-              .doc = "HoleDetect's points: oriented `normal`, `boundary`, `hole_id`"})
+              .doc = "HoleDetect's points: oriented `normal`, `boundary`, `hole_id` (a hole's number, 1 or more; 0 or "
+                     "less: none)"})
       .input("neighbors", typeOf<Neighbors>(), {.doc = "built on `points` (HoleDetect's)"})
       .output("points", typeOf<PointCloud>(),
               {.adds = {"filled", "normal", "hole_id"},

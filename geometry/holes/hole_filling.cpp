@@ -171,15 +171,16 @@ class HoleFiller {
     try {
       ring.spacing = options_.spacing > 0 ? options_.spacing : estimateSpacing(ring.positions);
     } catch (const std::invalid_argument&) {
-      hole.problem = "its ring has too few distinct points (" + std::to_string(ring.global.size()) +
-                     ") to measure their spacing; try a larger ring_width";
+      hole.problem = "its ring's " + std::to_string(ring.global.size()) +
+                     " points have too few distinct positions to measure their spacing; try a larger ring_width";
       return;
     }
     hole.spacing = ring.spacing;
     if (options_.ringWidth < kMinRingSpacings * ring.spacing) {
       hole.problem = "its ring, " + shortLength(options_.ringWidth) + " wide, is under " +
-                     std::to_string(int(kMinRingSpacings)) + " of its spacings (" + shortLength(ring.spacing) +
-                     "): too thin to enclose the hole and carry the fits; use a larger ring_width";
+                     std::to_string(int(kMinRingSpacings)) + " of its spacings (" + std::to_string(int(kMinRingSpacings)) +
+                     " × " + shortLength(ring.spacing) + "): too thin to enclose the hole and carry the fits; use a "
+                     "larger ring_width";
       return;
     }
     std::vector<Index> loop;
