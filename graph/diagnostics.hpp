@@ -23,6 +23,12 @@ struct Diagnostic {
   std::string text() const;  // "demo.yaml:12:5: error: unknown parameter 'radus' (hint: did you mean "radius"?)"
 };
 
+// Text from a file or the command line, made safe to echo in a message:
+// bytes that are not printable (controls such as ESC, DEL) or not UTF-8
+// become \xNN, so that a file cannot rewrite the terminal, and text longer
+// than `limit` bytes is cut there, with its length: "qqq... (30002 bytes)".
+std::string echoable(const std::string& text, std::size_t limit = 60);
+
 class PipelineError : public std::runtime_error {
  public:
   explicit PipelineError(std::vector<Diagnostic> diagnostics);

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -169,9 +168,16 @@ std::string emit(const YAML::Node& node) {
   return out.c_str();
 }
 
+// [A-Za-z_][A-Za-z0-9_-]*, at most kMaxIdentifier characters, scanned by
+// hand: std::regex recurses once a character and overflowed the stack on a
+// 40,000-character node id.
+constexpr std::size_t kMaxIdentifier = 256;
 bool isIdentifier(const std::string& name) {
-  static const std::regex pattern("[A-Za-z_][A-Za-z0-9_-]*");
-  return std::regex_match(name, pattern);
+  if (name.size() > kMaxIdentifier) return false;
+  auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  if (name.empty() || !letter(name[0])) return false;
+  return std::all_of(name.begin() + 1, name.end(), [&](char c) { return letter(c) || digit(c) || c == '-'; });
 }
 
 void Loader::loadParams(const YAML::Node& section, Pipeline& pipeline) {
@@ -184,7 +190,8 @@ void Loader::loadParams(const YAML::Node& section, Pipeline& pipeline) {
     param.name = entry.first.Scalar();
     param.where = at(entry.first);
     if (!isIdentifier(param.name)) {
-      error(param.where, "parameter name '" + param.name + "' is not an identifier");
+      error(param.where, "parameter name '" + echoable(param.name) + "' is not an identifier",
+            "use letters, digits, '_' and '-', at most " + std::to_string(kMaxIdentifier) + " characters");
       continue;
     }
     const YAML::Node& body = entry.second;
@@ -256,7 +263,6 @@ std::optional<YAML::Node> Loader::substitute(const YAML::Node& value, const Pipe
   }
   if (!value.IsScalar()) return value;
   const std::string& text = value.Scalar();
-  static const std::regex reference(R"(\$\{([^}]*)\})");
   auto lookup = [&](const std::string& name) -> const PipelineParam* {
     for (const auto& param : pipeline.params) {
       // A parameter without default that is not set was reported by
@@ -266,21 +272,39 @@ std::optional<YAML::Node> Loader::substitute(const YAML::Node& value, const Pipe
     }
     std::vector<std::string> names;
     for (const auto& param : pipeline.params) names.push_back(param.name);
-    error(at(value), "unknown pipeline parameter '${" + name + "}'", didYouMean(name, names, "declared parameters"));
+    error(at(value), "unknown pipeline parameter '${" + echoable(name) + "}'",
+          didYouMean(name, names, "declared parameters"));
     return nullptr;
   };
-  std::smatch match;
-  if (std::regex_match(text, match, reference)) {
-    const PipelineParam* param = lookup(match[1]);
+  // the references ${name}, scanned by hand (std::regex overflowed the stack
+  // on a 30,000-character one)
+  struct Reference {
+    std::size_t begin = 0, end = 0;  // [begin, end) spans "${...}"
+    std::string name;
+  };
+  std::vector<Reference> references;
+  for (std::size_t from = text.find("${"); from != std::string::npos; from = text.find("${", from)) {
+    const std::size_t close = text.find('}', from + 2);
+    if (close == std::string::npos) {
+      error(at(value), "'${' without a closing '}' in '" + echoable(text) + "'", "a parameter reference is ${name}");
+      return std::nullopt;
+    }
+    references.push_back({from, close + 1, text.substr(from + 2, close - from - 2)});
+    from = close + 1;
+  }
+  if (references.empty()) return value;
+  if (references.size() == 1 && references[0].begin == 0 && references[0].end == text.size()) {
+    const PipelineParam* param = lookup(references[0].name);
     if (!param) return std::nullopt;
     return YAML::Load(param->value);
   }
   std::string result;
-  auto begin = text.cbegin();
+  std::size_t begin = 0;
   bool ok = true;
-  for (std::sregex_iterator it(text.begin(), text.end(), reference), end; it != end; ++it) {
-    result.append(begin, text.cbegin() + it->position());
-    const PipelineParam* param = lookup((*it)[1]);
+  for (const Reference& reference : references) {
+    result.append(text, begin, reference.begin - begin);
+    begin = reference.end;
+    const PipelineParam* param = lookup(reference.name);
     if (!param) {
       ok = false;
       continue;
@@ -292,11 +316,9 @@ std::optional<YAML::Node> Loader::substitute(const YAML::Node& value, const Pipe
       continue;
     }
     result += node.Scalar();
-    begin = text.cbegin() + it->position() + it->length();
   }
   if (!ok) return std::nullopt;
-  if (begin == text.cbegin()) return value;
-  result.append(begin, text.cend());
+  result.append(text, begin, std::string::npos);
   return YAML::Node(result);
 }
 
@@ -798,8 +820,9 @@ Pipeline Loader::load(const std::string& text) {
     for (const auto& entry : nodes) {
       const std::string id = entry.first.Scalar();
       if (!isIdentifier(id)) {
-        error(at(entry.first), "node id '" + id + "' is not an identifier",
-              "use letters, digits, '_' and '-'; '.' separates a node from its port in wires");
+        error(at(entry.first), "node id '" + echoable(id) + "' is not an identifier",
+              "use letters, digits, '_' and '-', at most " + std::to_string(kMaxIdentifier) +
+                  " characters; '.' separates a node from its port in wires");
         continue;
       }
       pipeline.fileOrder.push_back(id);

@@ -1,5 +1,7 @@
 #include "pcflow/graph/param.hpp"
 
+#include "pcflow/graph/diagnostics.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -267,10 +269,10 @@ double Param::parseNumber(const std::string& raw, bool integer) const {
   const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
   auto [at, error] = std::from_chars(begin, end, value);
   if (text.empty() || error != std::errc() || at != end || !std::isfinite(value))
-    throw ParamError("expected " + std::string(integer ? "an integer" : "a number") + ", got '" + raw + "'",
+    throw ParamError("expected " + std::string(integer ? "an integer" : "a number") + ", got '" + echoable(raw) + "'",
                      "'" + name_ + "' is " + typeDescription());
   if (integer && (value != std::floor(value) || std::abs(value) > 9.0e15))
-    throw ParamError("expected an integer, got '" + raw + "'", "'" + name_ + "' is " + typeDescription());
+    throw ParamError("expected an integer, got '" + echoable(raw) + "'", "'" + name_ + "' is " + typeDescription());
   checkRange(value);
   return value;
 }
@@ -310,12 +312,12 @@ ParamValue Param::parse(const ParamText& written) const {
       if (lower == "true" || lower == "yes" || lower == "on") return true;
       if (lower == "false" || lower == "no" || lower == "off") return false;
       // a hint like every other kind's (diagnostics promise one per error)
-      throw ParamError("expected true or false, got '" + written.scalar + "'",
+      throw ParamError("expected true or false, got '" + echoable(written.scalar) + "'",
                        "'" + name_ + "' is " + typeDescription());
     }
     case ParamKind::choice: {
       if (std::find(choices_.begin(), choices_.end(), text) != choices_.end()) return text;
-      throw ParamError("'" + text + "' is not a valid " + name_, didYouMean(text, choices_, "valid values"));
+      throw ParamError("'" + echoable(text) + "' is not a valid " + name_, didYouMean(text, choices_, "valid values"));
     }
     case ParamKind::text: return text;
     case ParamKind::inputPath:
@@ -342,7 +344,7 @@ ParamValue Param::parse(const ParamText& written) const {
         std::string closest = closestMatch(unit, units);
         for (const auto& candidate : units)
           if (closest.empty() && unit.size() >= 2 && candidate.rfind(unit, 0) == 0) closest = candidate;
-        throw ParamError("unknown length unit '" + written + "'",
+        throw ParamError("unknown length unit '" + echoable(written) + "'",
                          (closest.empty() ? "" : "did you mean \"" + number + " " + closest + "\"? ") + "'" + name_ +
                              "' is " + typeDescription());
       }

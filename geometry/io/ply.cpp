@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <optional>
+#include <unordered_set>
 #include <ostream>
 #include <string_view>
 #include <utility>
@@ -86,6 +87,7 @@ PlyHeader parseHeader(std::string_view text, const std::string& file) {
     throw FormatError(file, "not a PLY file: the first line is not 'ply'", 1);
   PlyHeader header;
   bool haveFormat = false;
+  std::unordered_set<std::string> propertyNames;  // of the current element
   for (;;) {
     if (!scanner.nextLine())
       throw FormatError(file, "the header has no 'end_header' line", scanner.lineNumber());
@@ -117,6 +119,7 @@ PlyHeader parseHeader(std::string_view text, const std::string& file) {
       const std::size_t count = scanner.count("element count");
       if (!scanner.atLineEnd()) scanner.fail("unexpected text after the element count");
       header.elements.push_back({std::string(name), count, scanner.lineNumber(), {}});
+      propertyNames.clear();
     } else if (keyword == "property") {
       if (header.elements.empty()) scanner.fail("property before any element");
       PlyProperty property;
@@ -140,10 +143,8 @@ PlyHeader parseHeader(std::string_view text, const std::string& file) {
       if (!scanner.atLineEnd()) scanner.fail("unexpected text after property '" + std::string(name) + "'");
       property.name = name;
       PlyElement& element = header.elements.back();
-      for (const PlyProperty& other : element.properties)
-        if (other.name == property.name)
-          scanner.fail("property '" + property.name + "' is declared twice in element '" +
-                       element.name + "'");
+      if (!propertyNames.insert(property.name).second)  // a set: a linear search made 80,000 properties quadratic
+        scanner.fail("property '" + property.name + "' is declared twice in element '" + element.name + "'");
       element.properties.push_back(std::move(property));
     } else {
       scanner.fail("unknown header line '" + std::string(scanner.line()) + "'");
@@ -374,11 +375,10 @@ std::vector<OutProperty> outProperties(const PointsView& points, const std::stri
     for (std::size_t k = 0; k < names.size(); ++k)
       properties.push_back({names[k], static_cast<int>(c), static_cast<int>(k), column.type});
   }
-  for (std::size_t a = 0; a < properties.size(); ++a)
-    for (std::size_t b = a + 1; b < properties.size(); ++b)
-      if (properties[a].name == properties[b].name)
-        throw FormatError(outputName, "two columns would both write the PLY property '" +
-                                          properties[a].name + "'");
+  std::unordered_set<std::string> written;
+  for (const OutProperty& property : properties)
+    if (!written.insert(property.name).second)
+      throw FormatError(outputName, "two columns would both write the PLY property '" + property.name + "'");
   return properties;
 }
 

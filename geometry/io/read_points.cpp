@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <optional>
 
 #include "pcflow/geometry/io/format_error.hpp"
@@ -326,11 +327,12 @@ ColumnLayout layoutColumns(const std::vector<FieldSpec>& fields, bool withPositi
       layout.columns.push_back({group.name, static_cast<int>(group.fields.size()), ColumnValues(type)});
     }
   }
-  for (std::size_t a = 0; a < layout.columns.size(); ++a)
-    for (std::size_t b = a + 1; b < layout.columns.size(); ++b)
-      if (layout.columns[a].name == layout.columns[b].name)
-        throw FormatError(file, "two sets of fields make the column '" +
-                                    layout.columns[a].name + "'", line);
+  {  // a set, not a pairwise search: 80,000 PLY properties made that quadratic
+    std::set<std::string_view> names;
+    for (const auto& column : layout.columns)
+      if (!names.insert(column.name).second)
+        throw FormatError(file, "two sets of fields make the column '" + column.name + "'", line);
+  }
 
   for (std::size_t f = 0; f < fieldCount; ++f) {
     ColumnLayout::Target target;

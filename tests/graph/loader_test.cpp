@@ -680,6 +680,47 @@ TEST_CASE("loader: diamonds are fine, consumersOf and sinkIds follow the wires",
 
 // ---- pipeline parameters, substitution and --set ------------------------------------
 
+TEST_CASE("echoable escapes control bytes and bad UTF-8 and cuts long text", "[graph]") {
+  CHECK(echoable("plain") == "plain");
+  CHECK(echoable("\x1b[31mred") == "\\x1b[31mred");          // ESC cannot reach the terminal
+  CHECK(echoable(std::string("a\0b", 3)) == "a\\x00b");         // nor a NUL cut the message
+  CHECK(echoable("caf\xc3\xa9") == "caf\xc3\xa9");             // UTF-8 stays
+  CHECK(echoable("bad \xff\xc3") == "bad \\xff\\xc3");       // a byte that is not UTF-8 does not
+  CHECK(echoable(std::string(100, 'x'), 10) == std::string(10, 'x') + "... (100 bytes)");
+}
+
+TEST_CASE("loader: huge or unterminated ${...} and huge ids are clear errors, not a stack overflow", "[graph][bad_input]") {
+  // issue 14, C1-C3: std::regex recursed once a character and overflowed the stack past 25,000
+  const std::string huge(30000, 'q');
+  auto withValue = [](const std::string& value) {
+    return yaml({"pcflow: 1", "params:", "  count: { default: 50 }", "nodes:",
+                 "  a: { type: Source, params: { n: \"" + value + "\" } }"});
+  };
+  const Diagnostic unknown = onlyError(withValue("${" + huge + "}"));
+  CHECK_THAT(unknown.message, Catch::Contains("unknown pipeline parameter") && Catch::Contains("(30000 bytes)"));
+  CHECK(unknown.message.size() < 300);
+  const Diagnostic open = onlyError(withValue("${" + huge));
+  CHECK_THAT(open.message, Catch::Contains("without a closing '}'"));
+  CHECK(open.message.size() < 300);
+  CHECK_THAT(open.message, Catch::Contains("(30002 bytes)"));
+  // the same through --set
+  LoadOptions options;
+  options.overrides = {"count=${" + huge + "}"};
+  const std::vector<Diagnostic> errors = loadErrors(withValue("${count}"), registry(), options);
+  REQUIRE_FALSE(errors.empty());
+  CHECK(errors.front().message.size() < 300);
+  // a node id of 40,000 characters as an explicit key
+  const Diagnostic id = onlyError(yaml({"pcflow: 1", "nodes:", "  ? " + std::string(40000, 'a'), "  : { type: Source }"}));
+  CHECK_THAT(id.message, Catch::Contains("is not an identifier") && Catch::Contains("(40000 bytes)"));
+  CHECK_THAT(id.hint, Catch::Contains("at most 256"));
+  // text around references is spliced as before
+  const Pipeline spliced = loadPipelineText(
+      yaml({"pcflow: 1", "params:", "  stem: { default: out }", "nodes:", "  a: { type: Source }",
+            "  w: { type: Sink, in: { points: a }, params: { label: \"x/${stem}-${stem}.ply\" } }"}),
+      registry());
+  CHECK(std::get<std::string>(spliced.node("w").params.at("label")) == "x/out-out.ply");
+}
+
 TEST_CASE("loader: ${name} of a whole value keeps its YAML type", "[graph]") {
   const std::string text = yaml({
       "pcflow: 1",

@@ -422,3 +422,18 @@ TEST_CASE("PointCloud: selectRows picks rows of the positions and of every colum
   CHECK(picked.vectors("normal")[0] == -Vec3::UnitX());
   CHECK(picked.columnNames() == cloud.columnNames());
 }
+
+TEST_CASE("PointCloud from many columns: sorted, the last of a name kept, rows checked", "[graph]") {
+  // issue 14, H4: the constructor added them one at a time, quadratic in their number
+  std::vector<Column> columns;
+  for (int c = 40000; c-- > 0;) columns.push_back(Column::scalars("c" + std::to_string(c), {double(c), 1}));
+  columns.push_back(Column::scalars("c7", {70, 71}));
+  const PointCloud cloud(std::make_shared<const std::vector<Vec3>>(2, Vec3::Zero()), columns);
+  REQUIRE(cloud.columns().size() == 40000);
+  CHECK(std::is_sorted(cloud.columns().begin(), cloud.columns().end(),
+                       [](const Column& a, const Column& b) { return a.name() < b.name(); }));
+  CHECK(cloud.scalars("c7")[0] == 70);
+  CHECK(cloud.scalars("c39999")[0] == 39999);
+  CHECK_THROWS_WITH(PointCloud(std::make_shared<const std::vector<Vec3>>(3, Vec3::Zero()), columns),
+                    Catch::Contains("rows"));
+}

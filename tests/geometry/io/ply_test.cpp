@@ -475,3 +475,24 @@ TEST_CASE("probePlyColumns reads the header only", "[io]") {
                   "property list uchar int idx\nend_header\ngarbage");
   CHECK(probePlyColumns(file) == std::vector<std::string>{"normal", "quality"});
 }
+
+TEST_CASE("readPly reads a header of 80,000 properties in linear time", "[io][bad_input]") {
+  // issue 14, H4: duplicate checks by pairwise search made this quadratic (80,000: over 60 s)
+  const TempDir dir;
+  constexpr int kProperties = 80000;
+  std::string text = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n";
+  for (int p = 0; p < kProperties; ++p) text += "property float p" + std::to_string(p) + "\n";
+  text += "end_header\n";
+  for (int row = 0; row < 2; ++row) {
+    text += "1 2 3";
+    for (int p = 0; p < kProperties; ++p) text += " " + std::to_string(p % 7);
+    text += "\n";
+  }
+  const PointTable table = readPlyText(dir, text);
+  REQUIRE(table.columns.size() == std::size_t(kProperties));
+  CHECK(column(table, "p79999").values.toDoubles() == std::vector<double>{79999 % 7, 79999 % 7});
+  // a name twice is still refused
+  CHECK_THROWS_WITH(readPlyText(dir, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                     "property float z\nproperty float q\nproperty float q\nend_header\n1 2 3 4 5\n"),
+                    Contains("declared twice"));
+}
