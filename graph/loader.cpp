@@ -785,7 +785,13 @@ Pipeline Loader::load(const std::string& text) {
   YAML::Node root;
   try {
     checkDuplicateKeys(text);
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      error({file_, 1, 1}, "the file holds " + std::to_string(documents.size()) + " YAML documents; a pipeline is one",
+            "remove the '---' line and what follows, or put each pipeline in its own file");
+      throw PipelineError(diagnostics_);
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     error(at(e.mark), "invalid YAML: " + e.msg, yamlHint(text, e.mark));
     throw PipelineError(diagnostics_);

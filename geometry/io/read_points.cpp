@@ -486,10 +486,19 @@ bool TextScanner::nextLine() {
   }
   const char* start = text_.data() + next_;
   const std::size_t left = text_.size() - next_;
-  const void* newline = std::memchr(start, '\n', left);
-  const std::size_t length =
-      newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - start) : left;
-  next_ += newline ? length + 1 : length;
+  const void* newline = noLineFeedLeft_ ? nullptr : std::memchr(start, '\n', left);
+  if (!newline) noLineFeedLeft_ = true;  // so that a CR-only file is not searched to its end at every line
+  std::size_t length = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - start) : left;
+  std::size_t breakLength = newline ? 1 : 0;
+  // a CR before the LF that does not end the line (or with no LF) ends it: CR-only line breaks
+  if (const void* cr = std::memchr(start, '\r', length)) {
+    const auto at = static_cast<std::size_t>(static_cast<const char*>(cr) - start);
+    if (at + 1 < length || !newline) {
+      length = at;
+      breakLength = 1;
+    }
+  }
+  next_ += length + breakLength;
   std::size_t end = length;
   while (end > 0 && (start[end - 1] == '\r' || start[end - 1] == ' ' || start[end - 1] == '\t'))
     --end;

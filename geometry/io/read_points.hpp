@@ -144,7 +144,8 @@ double loadScalar(ScalarType type, const char* bytes, bool swapBytes);
 // it is not one whole number.
 bool parseNumber(std::string_view token, double& value);
 
-// Walks a text buffer line by line (LF or CRLF) and splits lines into tokens.
+// Walks a text buffer line by line (LF, CRLF, or CR alone: old Mac files)
+// and splits lines into tokens.
 class TextScanner {
  public:
   // Scans text[offset..]; the first line there is number linesBefore + 1.
@@ -152,7 +153,7 @@ class TextScanner {
               std::size_t linesBefore = 0);
 
   // Moves to the next line; false at the end of the text. The line excludes
-  // its LF, a CR before it and trailing blanks.
+  // its LF (or CRLF, or lone CR) and trailing blanks.
   bool nextLine();
   // Moves to the next line that has data once everything from `comment` on is
   // cut ('\0': no comments); blank lines are skipped.
@@ -188,6 +189,7 @@ class TextScanner {
   std::string_view line_;
   std::size_t cursor_ = 0;  // within line_
   bool commaSeparates_ = false;
+  bool noLineFeedLeft_ = false;  // searched to the end once: no LF after next_
 };
 
 }  // namespace pcflow

@@ -680,6 +680,14 @@ TEST_CASE("loader: diamonds are fine, consumersOf and sinkIds follow the wires",
 
 // ---- pipeline parameters, substitution and --set ------------------------------------
 
+TEST_CASE("loader: a second YAML document is an error, not ignored", "[graph][bad_input]") {
+  const Diagnostic error = onlyError(yaml({"pcflow: 1", "nodes:", "  a: { type: Source }", "---", "pcflow: 1"}));
+  CHECK(error.message == "the file holds 2 YAML documents; a pipeline is one");
+  CHECK_THAT(error.hint, Catch::Contains("---"));
+  // a leading '---' alone is one document
+  CHECK_NOTHROW(loadPipelineText(yaml({"---", "pcflow: 1", "nodes:", "  a: { type: Source }"}), registry()));
+}
+
 TEST_CASE("echoable escapes control bytes and bad UTF-8 and cuts long text", "[graph]") {
   CHECK(echoable("plain") == "plain");
   CHECK(echoable("\x1b[31mred") == "\\x1b[31mred");          // ESC cannot reach the terminal

@@ -264,3 +264,19 @@ TEST_CASE("an empty cloud is not an error at this layer", "[io]") {
   CHECK(readPoints(dir / "empty.xyz").positions.empty());
   CHECK(readPoints(dir / "empty.pcd").positions.empty());
 }
+
+TEST_CASE("TextScanner splits lines at LF, CRLF and a lone CR", "[io][bad_input]") {
+  // issue 14, W1: an XYZ file with CR-only line endings read as 1 point
+  auto lines = [](std::string_view text) {
+    std::vector<std::string> out;
+    TextScanner scanner(text, "test");
+    while (scanner.nextLine()) out.emplace_back(scanner.line());
+    return out;
+  };
+  const std::vector<std::string> expected = {"1 2 3", "4 5 6", "7 8 9"};
+  CHECK(lines("1 2 3\n4 5 6\n7 8 9\n") == expected);
+  CHECK(lines("1 2 3\r\n4 5 6\r\n7 8 9\r\n") == expected);
+  CHECK(lines("1 2 3\r4 5 6\r7 8 9\r") == expected);
+  CHECK(lines("1 2 3\r4 5 6\n7 8 9") == expected);  // mixed
+  CHECK(lines("1 2 3  \r\n\r\n") == std::vector<std::string>{"1 2 3", ""});
+}
