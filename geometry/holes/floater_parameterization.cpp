@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "pcflow/geometry/fits/plane_fit.hpp"
+#include "pcflow/geometry/neighborhoods/linked_groups.hpp"
 #include "pcflow/geometry/normals/orientation.hpp"
 #include "pcflow/geometry/parallel.hpp"
 
@@ -393,20 +394,15 @@ void leastSquaresConformalMap(Positions points, const std::vector<std::array<Ind
   uv[pinB] = Vec2((points[pinB] - points[pinA]).norm(), 0);
 
   // every point in a triangle, all triangles joined into one piece
-  std::vector<Index> parent(n);
-  std::iota(parent.begin(), parent.end(), Index{0});
-  auto root = [&](Index i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  LinkedGroups pieces(n);
   std::vector<bool> covered(n, false);
   for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      covered[t[static_cast<std::size_t>(k)]] = true;
-      parent[root(t[static_cast<std::size_t>(k)])] = root(t[static_cast<std::size_t>((k + 1) % 3)]);
+    for (std::size_t k = 0; k < 3; ++k) {
+      covered[t[k]] = true;
+      pieces.link(t[k], t[(k + 1) % 3]);
     }
   for (std::size_t i = 0; i < n; ++i)
-    if (!covered[i] || root(static_cast<Index>(i)) != root(pinA))
+    if (!covered[i] || pieces.root(static_cast<Index>(i)) != pieces.root(pinA))
       throw inputError("point " + std::to_string(i) +
                        (covered[i] ? " is in a piece of the local triangulation apart from the boundary's"
                                    : " is in no triangle of the local triangulation") +

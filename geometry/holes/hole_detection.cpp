@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 
 #include "pcflow/geometry/curvature/implicit_curvature.hpp"
 #include "pcflow/geometry/meshing/mesh_checks.hpp"
+#include "pcflow/geometry/neighborhoods/linked_groups.hpp"
 #include "pcflow/geometry/parallel.hpp"
 
 namespace pcflow {
@@ -71,11 +71,6 @@ HoleDetection finish(std::size_t n, std::vector<DetectedHole> groups, std::vecto
   return found;
 }
 
-Index findRoot(std::vector<Index>& parent, Index i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 }  // namespace
 
 double rimDiameter(Positions points, std::span<const Index> rim) {
@@ -126,29 +121,26 @@ HoleDetection detectHoles(Positions points, std::span<const Vec3> normals, const
   checkFinitePoints("hole detection", points, 1);
   std::vector<double> gaps = largestAngularGaps(points, normals, neighbors, progress);
   const std::size_t n = points.size();
-  // union-find over boundary points, linked through the (symmetrised) lists;
-  // the smaller index is the root, so the groups do not depend on the order
-  std::vector<Index> parent(n);
-  std::iota(parent.begin(), parent.end(), Index(0));
+  // boundary points linked through the (symmetrised) lists
+  LinkedGroups linked(n);
   const double weak = options.weakAngleThreshold > 0 ? options.weakAngleThreshold : options.angleThreshold;
   auto candidate = [&](Index i) { return gaps[i] > weak; };
   for (Index i = 0; i < n; ++i) {
     if (!candidate(i)) continue;
     for (const Index j : neighbors.of(i)) {
       if (j == i || !candidate(j)) continue;
-      const Index a = findRoot(parent, i), b = findRoot(parent, j);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      linked.link(i, j);
     }
   }
   // a group of candidates is kept when one of them passes the strong threshold
   std::vector<char> strong(n, 0);
   for (Index i = 0; i < n; ++i)
-    if (gaps[i] > options.angleThreshold) strong[findRoot(parent, i)] = 1;
+    if (gaps[i] > options.angleThreshold) strong[linked.root(i)] = 1;
   std::vector<int> groupOf(n, -1);
   std::vector<DetectedHole> groups;
   for (Index i = 0; i < n; ++i) {
-    if (!candidate(i) || !strong[findRoot(parent, i)]) continue;
-    const Index root = findRoot(parent, i);
+    if (!candidate(i) || !strong[linked.root(i)]) continue;
+    const Index root = linked.root(i);
     if (groupOf[root] < 0) {
       groupOf[root] = int(groups.size());
       groups.emplace_back();

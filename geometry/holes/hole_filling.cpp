@@ -12,6 +12,7 @@
 
 #include "pcflow/geometry/holes/hole_detection.hpp"
 #include "pcflow/geometry/neighborhoods/kd_tree.hpp"
+#include "pcflow/geometry/neighborhoods/linked_groups.hpp"
 #include "pcflow/geometry/neighborhoods/spacing.hpp"
 #include "pcflow/geometry/parallel.hpp"
 #include "pcflow/geometry/random.hpp"
@@ -52,11 +53,6 @@ constexpr std::size_t kMaxCellsPerSide = 1024;
 
 std::string count(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
-Index rootOf(std::vector<Index>& parent, Index i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
 }
 
 // A square grid over the uv points' bounding box (with a margin of two
@@ -252,23 +248,19 @@ class HoleFiller {
       return false;
     }
     // the band's pieces, linked through the lists
-    std::vector<Index> parent(ring.global.size());
-    std::iota(parent.begin(), parent.end(), Index(0));
+    LinkedGroups pieces(ring.global.size());
     std::vector<char> inBand(ring.global.size(), 0);
     for (const Index i : band) inBand[i] = 1;
     for (const Index i : band)
       for (const Index j : ring.lists.of(i))  // the lists within the ring
-        if (inBand[j]) {
-          const Index a = rootOf(parent, i), b = rootOf(parent, j);
-          if (a != b) parent[std::max(a, b)] = std::min(a, b);
-        }
+        if (inBand[j]) pieces.link(i, j);
     std::vector<std::size_t> sizes(ring.global.size(), 0);
-    for (const Index i : band) ++sizes[rootOf(parent, i)];
+    for (const Index i : band) ++sizes[pieces.root(i)];
     const std::size_t largest = *std::max_element(sizes.begin(), sizes.end());
-    const std::size_t pieces =
+    const auto count =
         std::size_t(std::count_if(sizes.begin(), sizes.end(), [&](std::size_t n) { return n > 0 && 10 * n >= largest; }));
-    if (pieces > 1) {
-      hole.problem = "its ring is not a disc: its outer edge is in " + std::to_string(pieces) +
+    if (count > 1) {
+      hole.problem = "its ring is not a disc: its outer edge is in " + std::to_string(count) +
                      " pieces (a handle or tunnel, or another hole within ring_width); try a smaller ring_width";
       return false;
     }
