@@ -38,8 +38,10 @@ struct HoleDetectionOptions {
   // with five holes of radius 3, 6 or 10 spacings and 32 neighbors, these
   // defaults find the five, the smallest rim of 12 points, and 13 or 14
   // other groups of at most 4 points (voids of the sampling, which
-  // minPoints drops); 115° alone leaves groups of 3 but breaks rims of
-  // radius 3, 130° misses them, and 16 neighbors flag 7% of the points.
+  // minPoints drops); 115° alone leaves groups of 3 but flagged only 8
+  // points of the rim of radius 3 of docs/examples/data/torus-holes.xyz, too
+  // few to enclose it, 130° (hysteresis to 105°) none, and 16 neighbors
+  // flag 7% of the points.
   // In (0, 2π).
   double angleThreshold = 115 * std::numbers::pi / 180;
   // In (0, angleThreshold]; 0: angleThreshold (no hysteresis).
